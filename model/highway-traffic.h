@@ -1,0 +1,271 @@
+/*
+ * SPDX-License-Identifier: GPL-2.0-only
+ */
+
+#ifndef INTENT_SHARING_HIGHWAY_TRAFFIC_H
+#define INTENT_SHARING_HIGHWAY_TRAFFIC_H
+
+#include "road-geometry.h"
+#include "traffic-state.h"
+#include "traffic-stepper.h"
+#include "vehicle-params.h"
+
+#include "ns3/event-id.h"
+#include "ns3/nstime.h"
+#include "ns3/object.h"
+#include "ns3/random-variable-stream.h"
+#include "ns3/traced-callback.h"
+#include "ns3/vector.h"
+
+#include <vector>
+
+namespace ns3
+{
+
+class HighwayMobilityModel;
+
+/**
+ * \ingroup intent-sharing
+ * \brief The highway traffic as an ns-3 object: owns the traffic core, populates the road,
+ * steps it on the simulator clock and reports what happens.
+ *
+ * Every tunable is an attribute: road, time step, the IDM and MOBIL parameters of cars and
+ * trucks, density, truck share, the obstacle. Vehicles are numbered 0..N-1 (the obstacle, if
+ * any, last). A controller imposes acceleration profiles or directs lane changes through
+ * ImposeProfile() and SetDirectedLane().
+ */
+class HighwayTraffic : public Object
+{
+  public:
+    /**
+     * \brief Get the type ID.
+     * \return the object TypeId
+     */
+    static TypeId GetTypeId();
+
+    HighwayTraffic();
+    ~HighwayTraffic() override;
+
+    /**
+     * TracedCallback signature for lane changes.
+     * \param [in] id vehicle identifier
+     * \param [in] direction direction of travel
+     * \param [in] fromLane lane before
+     * \param [in] toLane lane after
+     * \param [in] directed true if the change was directed by a controller
+     */
+    typedef void (*LaneChangeTracedCallback)(uint32_t id,
+                                             uint32_t direction,
+                                             uint32_t fromLane,
+                                             uint32_t toLane,
+                                             bool directed);
+
+    /**
+     * TracedCallback signature for the end of a traffic step.
+     * \param [in] traffic the traffic
+     */
+    typedef void (*StepTracedCallback)(Ptr<const HighwayTraffic> traffic);
+
+    /**
+     * \brief Places the vehicles (density, truck share, desired speeds, lanes, obstacle) with
+     * this object's random variables. Throws std::invalid_argument on impossible values.
+     */
+    void Populate();
+
+    /**
+     * \brief Assigns fixed random variable streams.
+     * \param stream first stream index
+     * \return the number of streams used
+     */
+    int64_t AssignStreams(int64_t stream);
+
+    /// \brief Starts stepping on the simulator clock (first step one time step from now).
+    void Start();
+
+    /// \brief Stops stepping.
+    void Stop();
+
+    /// \return the number of vehicles (obstacle included)
+    uint32_t GetNVehicles() const;
+
+    /// \return the identifier of the obstacle, or TrafficState::NONE
+    uint32_t GetObstacleId() const
+    {
+        return m_obstacleId;
+    }
+
+    /// \return the traffic state (identifiers equal indices in it)
+    const TrafficState& GetState() const
+    {
+        return m_state;
+    }
+
+    /// \return the stepper
+    const TrafficStepper& GetStepper() const
+    {
+        return m_stepper;
+    }
+
+    /// \return the road
+    const RoadGeometry& GetRoad() const
+    {
+        return m_state.GetRoad();
+    }
+
+    /// \return the time step
+    Time GetTimeStep() const;
+
+    /**
+     * \param id vehicle identifier
+     * \return its Cartesian position now (between steps: moved on at its speed)
+     */
+    Vector GetPosition(uint32_t id) const;
+
+    /**
+     * \param id vehicle identifier
+     * \return its Cartesian velocity now
+     */
+    Vector GetVelocity(uint32_t id) const;
+
+    /**
+     * \brief Imposes an acceleration profile on a vehicle (times on the simulator clock).
+     * \param id vehicle identifier
+     * \param profile the profile
+     */
+    void ImposeProfile(uint32_t id, const AccelerationProfile& profile);
+
+    /**
+     * \param id vehicle identifier
+     */
+    void ReleaseProfile(uint32_t id);
+
+    /**
+     * \brief Directs a vehicle to change to a lane as soon as that is safe and beneficial.
+     * \param id vehicle identifier
+     * \param lane target lane, or -1 to release
+     */
+    void SetDirectedLane(uint32_t id, int32_t lane);
+
+    /**
+     * \brief Registers the mobility model of a vehicle (for course-change notifications).
+     * \param id vehicle identifier
+     * \param model the model
+     */
+    void SetMobilityModel(uint32_t id, Ptr<HighwayMobilityModel> model);
+
+    /// \return the total number of lane changes so far
+    uint64_t GetLaneChangeCount() const
+    {
+        return m_laneChanges;
+    }
+
+    /// \return seam crossings per global lane since the last ResetCounters()
+    const std::vector<uint64_t>& GetCrossings() const
+    {
+        return m_stepper.GetCrossings();
+    }
+
+    /// \brief Sets the lane-change and seam-crossing counters to zero (end of a warm-up).
+    void ResetCounters();
+
+    /**
+     * \param id vehicle identifier
+     * \return the vehicle's class parameters
+     */
+    const VehicleParams& GetParams(uint32_t id) const
+    {
+        return m_state.GetParams(id);
+    }
+
+  protected:
+    void DoDispose() override;
+
+  private:
+    /// \brief One traffic step, then the next is scheduled.
+    void DoStep();
+
+    /// \return the type table built from the attributes
+    std::vector<VehicleParams> BuildTypes() const;
+
+    /// \return the stepper settings built from the attributes
+    TrafficStepper::Config BuildConfig() const;
+
+    TrafficState m_state;                            //!< the traffic core state
+    TrafficStepper m_stepper;                        //!< the driving model
+    EventId m_event;                                 //!< next step
+    Time m_origin;                                   //!< simulator time of state time 0
+    uint32_t m_obstacleId;                           //!< obstacle identifier or NONE
+    uint64_t m_laneChanges;                          //!< lane changes since the last reset
+    std::vector<Ptr<HighwayMobilityModel>> m_models; //!< mobility models by identifier
+    Ptr<UniformRandomVariable> m_uniform;            //!< population randomness
+
+    // Road and model settings (attributes).
+    double m_length;            //!< road length [m]
+    uint32_t m_lanes;           //!< lanes per direction
+    uint32_t m_directions;      //!< directions
+    double m_laneWidth;         //!< lane width [m]
+    double m_medianWidth;       //!< median width [m]
+    Time m_timeStep;            //!< dt
+    Time m_laneChangeInterval;  //!< MOBIL decision interval
+    bool m_keepRight;           //!< keep-right rule
+    double m_criticalSpeed;     //!< vCrit [m/s]
+    double m_mandatoryDistance; //!< obstacle look-ahead [m]
+    double m_mandatoryBias;     //!< obstacle merge incentive [m/s^2]
+    // Population (attributes).
+    double m_density;             //!< vehicles per km per lane
+    double m_truckShare;          //!< share of trucks
+    double m_speedSpread;         //!< relative spread of the desired speed
+    bool m_obstacle;              //!< obstacle scenario
+    double m_obstaclePosition;    //!< obstacle position [m]
+    uint32_t m_obstacleDirection; //!< obstacle direction
+    uint32_t m_obstacleLane;      //!< obstacle lane
+    double m_obstacleLength;      //!< obstacle length [m]
+
+    double m_carV0;          //!< car mean desired speed [m/s]
+    double m_carT;           //!< car time gap [s]
+    double m_carA;           //!< car maximum acceleration [m/s^2]
+    double m_carB;           //!< car comfortable deceleration [m/s^2]
+    double m_carS0;          //!< car minimum gap [m]
+    double m_carLength;      //!< car length [m]
+    double m_carP;           //!< car politeness
+    double m_carThreshold;   //!< car changing threshold [m/s^2]
+    double m_carBias;        //!< car keep-right bias [m/s^2]
+    double m_carBSafe;       //!< car safe deceleration [m/s^2]
+    uint32_t m_carHighest;   //!< car highest lane allowed
+    double m_truckV0;        //!< truck mean desired speed [m/s]
+    double m_truckT;         //!< truck time gap [s]
+    double m_truckA;         //!< truck maximum acceleration [m/s^2]
+    double m_truckB;         //!< truck comfortable deceleration [m/s^2]
+    double m_truckS0;        //!< truck minimum gap [m]
+    double m_truckLength;    //!< truck length [m]
+    double m_truckP;         //!< truck politeness
+    double m_truckThreshold; //!< truck changing threshold [m/s^2]
+    double m_truckBias;      //!< truck keep-right bias [m/s^2]
+    double m_truckBSafe;     //!< truck safe deceleration [m/s^2]
+    uint32_t m_truckHighest; //!< truck highest lane allowed
+
+    /// IDM and MOBIL parameters of one class (the defaults of the attributes).
+    struct ClassDefaults
+    {
+        double v0;        //!< mean desired speed [m/s]
+        double T;         //!< time gap [s]
+        double a;         //!< maximum acceleration [m/s^2]
+        double b;         //!< comfortable deceleration [m/s^2]
+        double s0;        //!< minimum gap [m]
+        double length;    //!< length [m]
+        double p;         //!< politeness
+        double threshold; //!< changing threshold [m/s^2]
+        double bias;      //!< keep-right bias [m/s^2]
+        double bSafe;     //!< safe deceleration [m/s^2]
+        uint32_t highest; //!< highest lane allowed
+    };
+
+    TrafficState::VehicleInit m_pendingObstacle; //!< obstacle awaiting its identifier
+
+    TracedCallback<uint32_t, uint32_t, uint32_t, uint32_t, bool> m_laneChangeTrace; //!< trace
+    TracedCallback<Ptr<const HighwayTraffic>> m_stepTrace;                          //!< trace
+};
+
+} // namespace ns3
+
+#endif /* INTENT_SHARING_HIGHWAY_TRAFFIC_H */

@@ -1,0 +1,75 @@
+/*
+ * SPDX-License-Identifier: GPL-2.0-only
+ */
+
+#ifndef INTENT_SHARING_MOBIL_MODEL_H
+#define INTENT_SHARING_MOBIL_MODEL_H
+
+#include <cstdint>
+
+namespace ns3
+{
+
+class TrafficState;
+class TrafficStepper;
+
+/**
+ * \brief MOBIL lane-change decisions (Kesting, Treiber, Helbing 2007), asymmetric keep-right
+ * variant, evaluated on a TrafficState with the stepper's own acceleration rule.
+ *
+ * Towards the left (overtaking): ~a_c - a_c + p (~a_n - a_n) > a_th + a_bias.
+ * Towards the right: ~a_c - a_c + p (~a_o - a_o) > a_th - a_bias.
+ * Safety: the new follower's and the changer's own new accelerations stay >= -b_safe and no
+ * gap becomes negative. c is the changer, n its new follower, o its old follower; a tilde
+ * marks the value after the change. The changer's accelerations include the keep-right rule.
+ */
+class MobilModel
+{
+  public:
+    /// What "beneficial" means for a directed lane change or a trigger.
+    enum Benefit : uint8_t
+    {
+        OWN_GAIN = 0,       //!< the changer's own acceleration gain exceeds a_th
+        FULL_INCENTIVE = 1, //!< MOBIL's full incentive (politeness, keep-right bias) is met
+    };
+
+    /// The evaluation of one possible lane change.
+    struct Evaluation
+    {
+        bool allowed = false;               //!< the lane exists and the vehicle may use it
+        bool safe = false;                  //!< MOBIL safety criterion and positive gaps
+        double ownGain = 0.0;               //!< ~a_c - a_c [m/s^2]
+        double incentive = 0.0;             //!< MOBIL incentive minus its threshold (> 0: change)
+        double newOwnAcc = 0.0;             //!< ~a_c [m/s^2]
+        double newFollowerAcc = 0.0;        //!< ~a_n [m/s^2] (0 if no new follower)
+        uint32_t newLeader = 0xffffffffu;   //!< index of the new leader, or NONE
+        uint32_t newFollower = 0xffffffffu; //!< index of the new follower, or NONE
+
+        /**
+         * \param benefit the definition of "beneficial"
+         * \param threshold a_th for OWN_GAIN [m/s^2]
+         * \return true if the change is beneficial in that sense
+         */
+        bool IsBeneficial(Benefit benefit, double threshold) const
+        {
+            return benefit == OWN_GAIN ? ownGain > threshold : incentive > 0.0;
+        }
+    };
+
+    /**
+     * \brief Evaluates a change of vehicle i to the adjacent lane `lane` of its direction.
+     * \param state the traffic state
+     * \param stepper the stepper whose acceleration rule and settings apply
+     * \param i vehicle index
+     * \param lane target lane within the direction (must differ from the current by one)
+     * \return the evaluation
+     */
+    static Evaluation Evaluate(const TrafficState& state,
+                               const TrafficStepper& stepper,
+                               uint32_t i,
+                               uint32_t lane);
+};
+
+} // namespace ns3
+
+#endif /* INTENT_SHARING_MOBIL_MODEL_H */

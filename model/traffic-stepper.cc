@@ -1,0 +1,316 @@
+/*
+ * SPDX-License-Identifier: GPL-2.0-only
+ */
+
+#include "traffic-stepper.h"
+
+#include "idm-model.h"
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace ns3
+{
+
+namespace
+{
+/// Gap that stands for "no leader": the interaction term vanishes to machine precision.
+constexpr double FREE_GAP = 1e12;
+} // namespace
+
+TrafficStepper::TrafficStepper(const Config& config)
+{
+    SetConfig(config);
+}
+
+void
+TrafficStepper::SetConfig(const Config& config)
+{
+    if (!(config.timeStep > 0.0) || !(config.laneChangeInterval > 0.0))
+    {
+        throw std::invalid_argument(
+            "TrafficStepper: time step and lane-change interval must be > 0");
+    }
+    m_config = config;
+    m_decisionSteps = std::max<uint32_t>(
+        1,
+        static_cast<uint32_t>(std::lround(config.laneChangeInterval / config.timeStep)));
+}
+
+void
+TrafficStepper::ResetCrossings()
+{
+    std::fill(m_crossings.begin(), m_crossings.end(), 0);
+}
+
+double
+TrafficStepper::IdmAcceleration(const TrafficState& st, uint32_t i, uint32_t leader) const
+{
+    double gap = FREE_GAP;
+    double dv = 0.0;
+    if (leader != TrafficState::NONE)
+    {
+        gap = st.Gap(i, leader);
+        dv = st.m_v[i] - st.m_v[leader];
+    }
+    return IdmModel::Acceleration(st.m_v[i],
+                                  gap,
+                                  dv,
+                                  st.m_v0[i],
+                                  st.m_T[i],
+                                  st.m_a[i],
+                                  st.m_b[i],
+                                  st.m_s0[i],
+                                  st.GetParams(i).exponent);
+}
+
+double
+TrafficStepper::Acceleration(const TrafficState& st,
+                             uint32_t i,
+                             uint32_t globalLane,
+                             uint32_t leader,
+                             uint32_t exclude) const
+{
+    double acc = IdmAcceleration(st, i, leader);
+    uint32_t lanes = st.m_road.GetLanesPerDirection();
+    if (m_config.keepRightRule && globalLane % lanes + 1 < lanes)
+    {
+        uint32_t ll =
+            st.LeaderAt(globalLane + 1, st.m_s[i], exclude == TrafficState::NONE ? i : exclude);
+        if (ll != TrafficState::NONE && ll != i && st.m_v[ll] > m_config.criticalSpeed &&
+            st.m_v[i] > st.m_v[ll])
+        {
+            // Do not pass a slower vehicle on the right: follow it as if it were ahead in the
+            // own lane, but never brake harder than comfortably for it.
+            double accLeft = std::max(IdmAcceleration(st, i, ll), -st.m_b[i]);
+            acc = std::min(acc, accLeft);
+        }
+    }
+    return acc;
+}
+
+bool
+TrafficStepper::IsDecisionDue(const TrafficState& st, uint32_t i) const
+{
+    return (st.m_step + st.m_phase[i]) % m_decisionSteps == 0;
+}
+
+void
+TrafficStepper::Step(TrafficState& st)
+{
+    const uint32_t n = st.GetN();
+    const RoadGeometry& road = st.m_road;
+    const uint32_t lanes = road.GetLanesPerDirection();
+    const bool periodic = road.IsPeriodic();
+    const double dt = m_config.timeStep;
+    m_changes.clear();
+    if (m_crossings.size() < road.GetTotalLanes())
+    {
+        m_crossings.resize(road.GetTotalLanes(), 0);
+    }
+    m_gap.resize(n);
+    m_dv.resize(n);
+    m_gapLeft.resize(n);
+    m_dvLeft.resize(n);
+    m_useLeft.resize(n);
+
+    // 1. Gather the gaps to the own-lane leader and, for the keep-right rule, to the leader
+    // in the lane to the left: one sweep per lane pair, so O(1) per vehicle.
+    for (uint32_t gl = 0; gl < road.GetTotalLanes(); ++gl)
+    {
+        const auto& lane = st.m_order[gl];
+        const size_t m = lane.size();
+        for (size_t r = 0; r < m; ++r)
+        {
+            uint32_t i = lane[r];
+            uint32_t l =
+                r + 1 < m ? lane[r + 1] : ((periodic && m > 1) ? lane[0] : TrafficState::NONE);
+            if (l == TrafficState::NONE)
+            {
+                m_gap[i] = FREE_GAP;
+                m_dv[i] = 0.0;
+            }
+            else
+            {
+                m_gap[i] = st.Gap(i, l);
+                m_dv[i] = st.m_v[i] - st.m_v[l];
+            }
+            m_useLeft[i] = 0.0;
+            m_gapLeft[i] = FREE_GAP;
+            m_dvLeft[i] = 0.0;
+        }
+        if (!m_config.keepRightRule || gl % lanes + 1 >= lanes)
+        {
+            continue;
+        }
+        const auto& left = st.m_order[gl + 1];
+        const size_t ml = left.size();
+        size_t j = 0;
+        for (size_t r = 0; r < m; ++r)
+        {
+            uint32_t i = lane[r];
+            double si = st.m_s[i];
+            while (j < ml && st.m_s[left[j]] <= si)
+            {
+                ++j;
+            }
+            uint32_t ll = j < ml ? left[j] : ((periodic && ml > 0) ? left[0] : TrafficState::NONE);
+            if (ll != TrafficState::NONE && st.m_v[ll] > m_config.criticalSpeed &&
+                st.m_v[i] > st.m_v[ll])
+            {
+                m_useLeft[i] = 1.0;
+                m_gapLeft[i] = st.Gap(i, ll);
+                m_dvLeft[i] = st.m_v[i] - st.m_v[ll];
+            }
+        }
+    }
+
+    // 2. IDM and the keep-right rule over whole arrays (Eigen vectorises these expressions).
+    using Arr = Eigen::Map<Eigen::ArrayXd>;
+    Arr v(st.m_v.data(), n);
+    Arr s(st.m_s.data(), n);
+    Arr acc(st.m_acc.data(), n);
+    Arr v0(st.m_v0.data(), n);
+    Arr T(st.m_T.data(), n);
+    Arr a(st.m_a.data(), n);
+    Arr b(st.m_b.data(), n);
+    Arr s0(st.m_s0.data(), n);
+    Arr gap(m_gap.data(), n);
+    Arr dv(m_dv.data(), n);
+    Arr gapL(m_gapLeft.data(), n);
+    Arr dvL(m_dvLeft.data(), n);
+    Arr useL(m_useLeft.data(), n);
+    {
+        Eigen::ArrayXd r = v / v0;
+        Eigen::ArrayXd free = a * (1.0 - (r * r) * (r * r));
+        Eigen::ArrayXd twoSqrtAb = 2.0 * (a * b).sqrt();
+        Eigen::ArrayXd sstar = s0 + (v * T + v * dv / twoSqrtAb).max(0.0);
+        Eigen::ArrayXd q = sstar / gap.max(1e-3);
+        Eigen::ArrayXd accOwn = free - a * q * q;
+        Eigen::ArrayXd sstarL = s0 + (v * T + v * dvL / twoSqrtAb).max(0.0);
+        Eigen::ArrayXd qL = sstarL / gapL.max(1e-3);
+        Eigen::ArrayXd accLeft = (free - a * qL * qL).max(-b);
+        acc = (useL > 0.5).select(accOwn.min(accLeft), accOwn);
+    }
+
+    // 3. What overrides the driver: obstacles, frozen edge vehicles, non-standard exponents,
+    // imposed profiles (which never brake less than the car-following model asks).
+    const double now = st.m_time;
+    for (uint32_t i = 0; i < n; ++i)
+    {
+        const VehicleParams& p = st.m_types[st.m_type[i]];
+        if (p.IsObstacle())
+        {
+            acc[i] = 0.0;
+            v[i] = 0.0;
+            continue;
+        }
+        if (st.m_frozen[i])
+        {
+            acc[i] = 0.0;
+            continue;
+        }
+        if (p.exponent != 4.0)
+        {
+            acc[i] = Acceleration(st, i, st.m_lane[i], st.Leader(i), TrafficState::NONE);
+        }
+        const AccelerationProfile& prof = st.m_profile[i];
+        if (prof.IsActiveAt(now))
+        {
+            acc[i] = std::min(acc[i], prof.At(now));
+        }
+    }
+
+    // 4. Ballistic update with non-negative speed (Treiber & Kanagaraj 2015).
+    {
+        Eigen::ArrayXd vNew = v + acc * dt;
+        Eigen::ArrayXd stopDist = -(v * v) / (2.0 * acc.min(-1e-12));
+        Eigen::ArrayXd ds = (vNew < 0.0).select(stopDist, v * dt + 0.5 * acc * (dt * dt));
+        s += ds;
+        v = vNew.max(0.0);
+    }
+    if (periodic)
+    {
+        const double L = road.GetLength();
+        for (uint32_t i = 0; i < n; ++i)
+        {
+            if (st.m_s[i] >= L)
+            {
+                st.m_s[i] -= L;
+                ++m_crossings[st.m_lane[i]];
+            }
+        }
+    }
+    ++st.m_step;
+    st.m_time = static_cast<double>(st.m_step) * dt;
+    st.SortLanes();
+
+    // 5. Lane changes, then release the profiles that ended.
+    ChangeLanes(st);
+    for (uint32_t i = 0; i < n; ++i)
+    {
+        AccelerationProfile& prof = st.m_profile[i];
+        if (prof.active && st.m_time >= prof.end)
+        {
+            prof.active = false;
+        }
+    }
+}
+
+void
+TrafficStepper::ChangeLanes(TrafficState& st)
+{
+    const uint32_t n = st.GetN();
+    const uint32_t lanes = st.m_road.GetLanesPerDirection();
+    for (uint32_t i = 0; i < n; ++i)
+    {
+        const VehicleParams& p = st.m_types[st.m_type[i]];
+        if (p.IsObstacle() || st.m_frozen[i] || st.m_profile[i].IsActiveAt(st.m_time))
+        {
+            continue;
+        }
+        uint32_t lane = st.GetLane(i);
+        int32_t directed = st.m_directed[i];
+        if (directed >= 0 && static_cast<uint32_t>(directed) != lane &&
+            (static_cast<uint32_t>(directed) == lane + 1 ||
+             directed + 1 == static_cast<int32_t>(lane)))
+        {
+            MobilModel::Evaluation e = MobilModel::Evaluate(st, *this, i, directed);
+            if (e.allowed && e.safe && e.IsBeneficial(m_config.directedBenefit, p.changeThreshold))
+            {
+                st.MoveToLane(i, directed);
+                m_changes.push_back({i, lane, static_cast<uint32_t>(directed), true});
+                continue;
+            }
+        }
+        if (!IsDecisionDue(st, i))
+        {
+            continue;
+        }
+        double best = 0.0;
+        int32_t target = -1;
+        for (int32_t d : {+1, -1})
+        {
+            int32_t cand = static_cast<int32_t>(lane) + d;
+            if (cand < 0 || cand >= static_cast<int32_t>(lanes) || cand == directed)
+            {
+                continue;
+            }
+            MobilModel::Evaluation e = MobilModel::Evaluate(st, *this, i, cand);
+            if (e.allowed && e.safe && e.incentive > best)
+            {
+                best = e.incentive;
+                target = cand;
+            }
+        }
+        if (target >= 0)
+        {
+            st.MoveToLane(i, target);
+            m_changes.push_back({i, lane, static_cast<uint32_t>(target), false});
+        }
+    }
+}
+
+} // namespace ns3

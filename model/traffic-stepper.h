@@ -1,0 +1,141 @@
+/*
+ * SPDX-License-Identifier: GPL-2.0-only
+ */
+
+#ifndef INTENT_SHARING_TRAFFIC_STEPPER_H
+#define INTENT_SHARING_TRAFFIC_STEPPER_H
+
+#include "mobil-model.h"
+#include "traffic-state.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace ns3
+{
+
+/**
+ * \brief The one implementation of the driving model: advances a TrafficState by one step.
+ *
+ * A step computes every acceleration from the same state (IDM, keep-right rule, imposed
+ * profiles), integrates with the ballistic scheme, restores the lane order, then takes the
+ * lane-change decisions that are due, in vehicle-identifier order, each seeing the previous.
+ * The traffic and the intent predictor both run this code, so a forecast cannot drift from
+ * the traffic it forecasts. No allocation after the first steps at a given size.
+ */
+class TrafficStepper
+{
+  public:
+    /// Settings of the driving model that are not per vehicle class.
+    struct Config
+    {
+        double timeStep = 0.1;             //!< dt [s]
+        double laneChangeInterval = 1.0;   //!< time between MOBIL decisions of a vehicle [s]
+        bool keepRightRule = true;         //!< no passing on the right above vCrit
+        double criticalSpeed = 60.0 / 3.6; //!< vCrit of the keep-right rule [m/s]
+        double mandatoryDistance = 300.0;  //!< look-ahead at which an obstacle forces a merge [m]
+        double mandatoryBias = 2.0;        //!< extra incentive to leave a blocked lane [m/s^2]
+        MobilModel::Benefit directedBenefit = MobilModel::OWN_GAIN; //!< directed changes
+    };
+
+    /// A lane change taken during the last step.
+    struct LaneChange
+    {
+        uint32_t index;    //!< vehicle index
+        uint32_t fromLane; //!< lane within the direction before
+        uint32_t toLane;   //!< lane within the direction after
+        bool directed;     //!< taken as a directed (coordinated) change
+    };
+
+    /// \param config settings
+    explicit TrafficStepper(const Config& config = Config());
+
+    /// \return the settings
+    const Config& GetConfig() const
+    {
+        return m_config;
+    }
+
+    /// \param config new settings
+    void SetConfig(const Config& config);
+
+    /**
+     * \brief Advances the state by one time step.
+     * \param state the state
+     */
+    void Step(TrafficState& state);
+
+    /// \return the lane changes of the last step
+    const std::vector<LaneChange>& GetLaneChanges() const
+    {
+        return m_changes;
+    }
+
+    /**
+     * \brief Seam crossings per global lane since the last ResetCrossings() (a detector at s=0).
+     * \return counts indexed by global lane
+     */
+    const std::vector<uint64_t>& GetCrossings() const
+    {
+        return m_crossings;
+    }
+
+    /// \brief Sets the seam-crossing counters to zero.
+    void ResetCrossings();
+
+    /**
+     * \brief The acceleration rule (IDM and keep-right rule) of vehicle i if it were in lane
+     * `globalLane` behind `leader`; imposed profiles and frozen vehicles are not applied here.
+     * \param state the state
+     * \param i vehicle index
+     * \param globalLane the lane considered
+     * \param leader its leader there, or NONE
+     * \param exclude a vehicle to ignore when looking for the left-lane leader (NONE: none)
+     * \return acceleration [m/s^2]
+     */
+    double Acceleration(const TrafficState& state,
+                        uint32_t i,
+                        uint32_t globalLane,
+                        uint32_t leader,
+                        uint32_t exclude) const;
+
+    /**
+     * \brief Plain IDM acceleration of vehicle i behind vehicle `leader` (NONE: free road).
+     * \param state the state
+     * \param i vehicle index
+     * \param leader leader index or NONE
+     * \return acceleration [m/s^2]
+     */
+    double IdmAcceleration(const TrafficState& state, uint32_t i, uint32_t leader) const;
+
+    /**
+     * \param state the state
+     * \param i vehicle index
+     * \return true if vehicle i takes a MOBIL decision in the coming lane-change phase
+     */
+    bool IsDecisionDue(const TrafficState& state, uint32_t i) const;
+
+    /// \return the lane-change interval in steps
+    uint32_t GetDecisionSteps() const
+    {
+        return m_decisionSteps;
+    }
+
+  private:
+    /// \brief Takes the due lane-change decisions.
+    void ChangeLanes(TrafficState& state);
+
+    Config m_config;                   //!< settings
+    uint32_t m_decisionSteps = 10;     //!< lane-change interval in steps
+    std::vector<LaneChange> m_changes; //!< lane changes of the last step
+    std::vector<uint64_t> m_crossings; //!< seam crossings per lane
+    std::vector<double> m_gap;         //!< scratch: own-lane gap
+    std::vector<double> m_dv;          //!< scratch: own-lane approach rate
+    std::vector<double> m_gapLeft;     //!< scratch: gap to the left-lane leader
+    std::vector<double> m_dvLeft;      //!< scratch: approach rate to the left-lane leader
+    std::vector<double> m_useLeft;     //!< scratch: 1 where the keep-right rule applies
+};
+
+} // namespace ns3
+
+#endif /* INTENT_SHARING_TRAFFIC_STEPPER_H */

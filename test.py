@@ -1,0 +1,59 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-only
+"""./test.py at the root of the intent-sharing clone: builds the managed ns-3.37 tree when needed
+(the "default" profile: optimized -O2 code with asserts and logs on) and runs ns-3's test.py
+over this module's test suites and the example runs listed in test/examples-to-run.py.
+
+Any option is passed to ns-3's test.py (for example --suite=intent-sharing-road, -v,
+--fullness=EXTENSIVE). Exits non-zero on any failure and ends with "N passed, M failed".
+"""
+
+import os
+import re
+import subprocess
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "utils"))
+import managed_tree  # noqa: E402
+
+RESULT = re.compile(r"^(PASS|FAIL|CRASH|SKIP|VALGR|IGNORE)\b[^:]*: (TestSuite|Example) (\S+)")
+
+
+def main():
+    profile, argv = managed_tree.pop_profile(sys.argv[1:])
+    if argv[:1] in (["-h"], ["--help"]):
+        print(__doc__)
+    tree = managed_tree.bootstrap(profile)
+    cmd = [sys.executable, os.path.join(tree, "test.py"), "--no-build", "--nocolor",
+           "--jobs=%d" % os.cpu_count()] + argv
+    proc = subprocess.Popen(cmd, cwd=tree, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                            universal_newlines=True)
+    passed = failed = skipped = 0
+    for line in proc.stdout:
+        sys.stdout.write(line)
+        sys.stdout.flush()
+        m = RESULT.match(line)
+        if not m:
+            continue
+        status = m.group(1)
+        if status == "PASS":
+            passed += 1
+        elif status in ("SKIP", "IGNORE"):
+            skipped += 1
+        else:
+            failed += 1
+    rc = proc.wait()
+    listing = any(a in ("-l", "--list", "-k", "--kinds") or a.startswith("-h") for a in argv)
+    if listing:
+        return rc
+    if rc != 0 and failed == 0:
+        failed = 1  # ns-3's test.py failed outside any test: count it
+    print("%d passed, %d failed%s" % (passed, failed, ", %d skipped" % skipped if skipped else ""))
+    if passed + failed == 0:
+        print("intent-sharing: no test ran", file=sys.stderr)
+        return 1
+    return 0 if failed == 0 and rc == 0 else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

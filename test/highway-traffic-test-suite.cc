@@ -1,0 +1,338 @@
+/*
+ * SPDX-License-Identifier: GPL-2.0-only
+ */
+
+#include "ns3/boolean.h"
+#include "ns3/double.h"
+#include "ns3/highway-mobility-model.h"
+#include "ns3/highway-traffic-helper.h"
+#include "ns3/highway-traffic.h"
+#include "ns3/rng-seed-manager.h"
+#include "ns3/simulator.h"
+#include "ns3/test.h"
+
+#include <cmath>
+#include <vector>
+
+using namespace ns3;
+
+namespace
+{
+
+/// \return a populated traffic with a fixed stream for the given run number
+Ptr<HighwayTraffic>
+MakeTraffic(double density, bool obstacle, uint64_t run, double length = 5000.0)
+{
+    uint64_t oldRun = RngSeedManager::GetRun();
+    RngSeedManager::SetRun(run);
+    HighwayTrafficHelper helper;
+    helper.SetTrafficAttribute("Density", DoubleValue(density));
+    helper.SetTrafficAttribute("Obstacle", BooleanValue(obstacle));
+    helper.SetTrafficAttribute("RoadLength", DoubleValue(length));
+    helper.SetTrafficAttribute("ObstaclePosition", DoubleValue(length / 2));
+    Ptr<HighwayTraffic> t = helper.Create(0);
+    RngSeedManager::SetRun(oldRun);
+    return t;
+}
+
+} // namespace
+
+/**
+ * \ingroup intent-sharing-tests
+ * \brief Long runs at both densities and both scenarios keep every invariant.
+ */
+class TrafficInvariantsTestCase : public TestCase
+{
+  public:
+    TrafficInvariantsTestCase(double density, bool obstacle)
+        : TestCase(std::string("invariants over 600 s, density ") + std::to_string(int(density)) +
+                   (obstacle ? ", obstacle" : ", no obstacle")),
+          m_density(density),
+          m_obstacle(obstacle)
+    {
+    }
+
+  private:
+    void DoRun() override
+    {
+        Ptr<HighwayTraffic> traffic = MakeTraffic(m_density, m_obstacle, 1);
+        TrafficState st = traffic->GetState();
+        TrafficStepper stepper = traffic->GetStepper();
+        const RoadGeometry& road = st.GetRoad();
+        const uint32_t n = st.GetN();
+        const uint32_t perLane = std::lround(m_density * 5.0);
+        NS_TEST_ASSERT_MSG_EQ(n,
+                              6 * perLane + (m_obstacle ? 1 : 0) -
+                                  (m_obstacle ? perLane - (st.GetLaneVehicles(0).size() - 1) : 0),
+                              "population size");
+        const uint32_t obstacle = traffic->GetObstacleId();
+        const double sObstacle = m_obstacle ? st.GetPosition(obstacle) : 0.0;
+        std::vector<double> stoppedSince(n, -1.0);
+        double longestStop = 0.0;
+        uint64_t passedObstacle = 0;
+        uint64_t lanesChanged = 0;
+        bool truckInLeftLane = false;
+        for (int k = 0; k < 6000; ++k)
+        {
+            std::vector<double> before(n);
+            for (uint32_t i = 0; i < n; ++i)
+            {
+                before[i] = st.GetPosition(i);
+            }
+            stepper.Step(st);
+            lanesChanged += stepper.GetLaneChanges().size();
+            NS_TEST_ASSERT_MSG_EQ(st.GetN(), n, "vehicle count constant");
+            uint32_t inLanes = 0;
+            for (uint32_t gl = 0; gl < road.GetTotalLanes(); ++gl)
+            {
+                const auto& lane = st.GetLaneVehicles(gl);
+                inLanes += lane.size();
+                for (size_t r = 0; r < lane.size() && lane.size() > 1; ++r)
+                {
+                    uint32_t i = lane[r];
+                    uint32_t l = lane[(r + 1) % lane.size()];
+                    NS_TEST_ASSERT_MSG_GT(st.Gap(i, l),
+                                          0.0,
+                                          "overlap in lane " << gl << " at step " << k);
+                }
+            }
+            NS_TEST_ASSERT_MSG_EQ(inLanes, n, "every vehicle in exactly one lane");
+            for (uint32_t i = 0; i < n; ++i)
+            {
+                double v = st.GetSpeed(i);
+                NS_TEST_ASSERT_MSG_EQ(std::isfinite(v) && std::isfinite(st.GetPosition(i)),
+                                      true,
+                                      "NaN");
+                NS_TEST_ASSERT_MSG_EQ((v >= 0.0 && v <= 1.05 * st.GetDesiredSpeed(i)) ||
+                                          i == obstacle,
+                                      true,
+                                      "speed out of [0, 1.05 v0]: " << v);
+                if (st.GetParams(i).vehicleClass == VehicleParams::TRUCK && st.GetLane(i) == 2)
+                {
+                    truckInLeftLane = true;
+                }
+                if (i == obstacle)
+                {
+                    continue;
+                }
+                if (v < 0.5)
+                {
+                    if (stoppedSince[i] < 0)
+                    {
+                        stoppedSince[i] = st.GetTime();
+                    }
+                    longestStop = std::max(longestStop, st.GetTime() - stoppedSince[i]);
+                }
+                else
+                {
+                    stoppedSince[i] = -1.0;
+                }
+                if (m_obstacle && st.GetDirection(i) == 0)
+                {
+                    double d0 = road.Signed(sObstacle, before[i]);
+                    double d1 = road.Signed(sObstacle, st.GetPosition(i));
+                    passedObstacle += (d0 < 0.0 && d1 >= 0.0 && d1 < 100.0);
+                }
+            }
+        }
+        NS_TEST_ASSERT_MSG_EQ(truckInLeftLane, false, "a truck used the left lane");
+        NS_TEST_ASSERT_MSG_GT(lanesChanged, n / 2, "traffic changes lanes");
+        if (m_obstacle)
+        {
+            NS_TEST_ASSERT_MSG_EQ_TOL(st.GetPosition(obstacle), sObstacle, 1e-12, "obstacle moved");
+            NS_TEST_ASSERT_MSG_EQ(st.GetLane(obstacle), 0u, "obstacle changed lanes");
+            // Flow past the obstacle: at least 1000 vehicles/h over the three lanes.
+            NS_TEST_ASSERT_MSG_GT(passedObstacle, 1000u * 600 / 3600, "the obstacle is passed");
+            NS_TEST_ASSERT_MSG_LT(longestStop, 120.0, "nobody waits for ever behind the obstacle");
+        }
+    }
+
+    double m_density; //!< vehicles/km/lane
+    bool m_obstacle;  //!< scenario
+};
+
+/**
+ * \ingroup intent-sharing-tests
+ * \brief Same seed and parameters give the same state bit for bit; other runs differ.
+ */
+class TrafficDeterminismTestCase : public TestCase
+{
+  public:
+    TrafficDeterminismTestCase()
+        : TestCase("same run, same final state hash; another run, another state")
+    {
+    }
+
+  private:
+    void DoRun() override
+    {
+        uint64_t h[3];
+        for (int k = 0; k < 3; ++k)
+        {
+            Ptr<HighwayTraffic> t = MakeTraffic(25.0, true, k < 2 ? 1 : 2);
+            TrafficState st = t->GetState();
+            TrafficStepper stepper = t->GetStepper();
+            for (int s = 0; s < 1000; ++s)
+            {
+                stepper.Step(st);
+            }
+            h[k] = st.Hash();
+        }
+        NS_TEST_ASSERT_MSG_EQ(h[0], h[1], "same run, same hash");
+        NS_TEST_ASSERT_MSG_NE(h[0], h[2], "another run, another hash");
+    }
+};
+
+/**
+ * \ingroup intent-sharing-tests
+ * \brief The mobility model reports the traffic state, velocity included.
+ */
+class HighwayMobilityTestCase : public TestCase
+{
+  public:
+    HighwayMobilityTestCase()
+        : TestCase("mobility position and velocity match the traffic state")
+    {
+    }
+
+  private:
+    void CourseChange(Ptr<const MobilityModel>)
+    {
+        ++m_courseChanges;
+    }
+
+    void LaneChange(uint32_t, uint32_t, uint32_t, uint32_t, bool)
+    {
+        ++m_laneChanges;
+    }
+
+    void Check(Ptr<HighwayTraffic> traffic, NodeContainer nodes)
+    {
+        const TrafficState& st = traffic->GetState();
+        const RoadGeometry& road = st.GetRoad();
+        double tau = Simulator::Now().GetSeconds() - st.GetTime();
+        NS_TEST_ASSERT_MSG_EQ_TOL(tau, 0.05, 1e-9, "checked between two steps");
+        for (uint32_t id = 0; id < nodes.GetN(); ++id)
+        {
+            Ptr<MobilityModel> m = nodes.Get(id)->GetObject<MobilityModel>();
+            Vector p = m->GetPosition();
+            Vector v = m->GetVelocity();
+            uint32_t d = st.GetDirection(id);
+            double s = road.Wrap(st.GetPosition(id) + st.GetSpeed(id) * tau);
+            NS_TEST_ASSERT_MSG_EQ_TOL(p.x, road.X(d, s), 1e-6, "x of vehicle " << id);
+            NS_TEST_ASSERT_MSG_EQ_TOL(p.y, road.Y(d, st.GetLane(id)), 1e-9, "y of " << id);
+            NS_TEST_ASSERT_MSG_EQ_TOL(v.x, road.Heading(d) * st.GetSpeed(id), 1e-12, "vx");
+            NS_TEST_ASSERT_MSG_EQ_TOL(v.y, 0.0, 1e-12, "vy");
+            if (st.GetSpeed(id) > 1.0)
+            {
+                NS_TEST_ASSERT_MSG_GT(std::abs(v.x), 1.0, "velocity is not zero");
+            }
+        }
+        ++m_checks;
+    }
+
+    void DoRun() override
+    {
+        Ptr<HighwayTraffic> traffic = MakeTraffic(15.0, false, 1, 2000.0);
+        HighwayTrafficHelper helper;
+        NodeContainer nodes = helper.Install(traffic);
+        for (uint32_t id = 0; id < nodes.GetN(); ++id)
+        {
+            nodes.Get(id)->GetObject<MobilityModel>()->TraceConnectWithoutContext(
+                "CourseChange",
+                MakeCallback(&HighwayMobilityTestCase::CourseChange, this));
+        }
+        traffic->TraceConnectWithoutContext(
+            "LaneChange",
+            MakeCallback(&HighwayMobilityTestCase::LaneChange, this));
+        traffic->Start();
+        for (double t : {5.05, 30.05, 59.95})
+        {
+            Simulator::Schedule(Seconds(t), &HighwayMobilityTestCase::Check, this, traffic, nodes);
+        }
+        Simulator::Stop(Seconds(60.0));
+        Simulator::Run();
+        Simulator::Destroy();
+        NS_TEST_ASSERT_MSG_EQ(m_checks, 3, "all checks ran");
+        NS_TEST_ASSERT_MSG_GT(m_laneChanges, 0u, "lane changes happened");
+        NS_TEST_ASSERT_MSG_EQ(m_courseChanges, m_laneChanges, "one course change per lane change");
+    }
+
+    int m_checks = 0;             //!< checks done
+    uint32_t m_courseChanges = 0; //!< CourseChange callbacks
+    uint32_t m_laneChanges = 0;   //!< LaneChange callbacks
+};
+
+/**
+ * \ingroup intent-sharing-tests
+ * \brief Impossible populations are refused with a message.
+ */
+class TrafficPopulationTestCase : public TestCase
+{
+  public:
+    TrafficPopulationTestCase()
+        : TestCase("population: counts, truck lanes, desired speeds, refusals")
+    {
+    }
+
+  private:
+    void DoRun() override
+    {
+        Ptr<HighwayTraffic> t = MakeTraffic(25.0, false, 1);
+        const TrafficState& st = t->GetState();
+        NS_TEST_ASSERT_MSG_EQ(st.GetN(), 750u, "750 vehicles at 25 veh/km/lane");
+        uint32_t trucks = 0;
+        for (uint32_t i = 0; i < st.GetN(); ++i)
+        {
+            const VehicleParams& p = st.GetParams(i);
+            double rel = st.GetDesiredSpeed(i) / p.desiredSpeed;
+            NS_TEST_ASSERT_MSG_EQ((rel >= 0.8 && rel <= 1.2), true, "desired speed within 20 %");
+            if (p.vehicleClass == VehicleParams::TRUCK)
+            {
+                ++trucks;
+                NS_TEST_ASSERT_MSG_LT(st.GetLane(i), 2u, "trucks start in lanes 0 and 1");
+            }
+            uint32_t l = st.Leader(i);
+            NS_TEST_ASSERT_MSG_GT(st.Gap(i, l), 0.0, "no overlap at start");
+        }
+        NS_TEST_ASSERT_MSG_EQ_TOL(trucks / 750.0, 0.2, 0.05, "truck share");
+        for (double bad : {0.0, -3.0, 200.0})
+        {
+            bool threw = false;
+            try
+            {
+                MakeTraffic(bad, false, 1);
+            }
+            catch (const std::invalid_argument&)
+            {
+                threw = true;
+            }
+            NS_TEST_ASSERT_MSG_EQ(threw, true, "density " << bad << " refused");
+        }
+    }
+};
+
+/**
+ * \ingroup intent-sharing-tests
+ * \brief Highway traffic suite.
+ */
+class HighwayTrafficTestSuite : public TestSuite
+{
+  public:
+    HighwayTrafficTestSuite()
+        : TestSuite("intent-sharing-traffic", UNIT)
+    {
+        AddTestCase(new TrafficPopulationTestCase, TestCase::QUICK);
+        for (double d : {15.0, 25.0})
+        {
+            for (bool o : {false, true})
+            {
+                AddTestCase(new TrafficInvariantsTestCase(d, o), TestCase::QUICK);
+            }
+        }
+        AddTestCase(new TrafficDeterminismTestCase, TestCase::QUICK);
+        AddTestCase(new HighwayMobilityTestCase, TestCase::QUICK);
+    }
+};
+
+static HighwayTrafficTestSuite g_highwayTrafficTestSuite; //!< Static variable for registration
