@@ -5,6 +5,8 @@
 # Built by ns-3.37's CMake as contrib/intent-sharing.
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# The module object library does not inherit the include path of the Eigen3::Eigen target.
+include_directories(${EIGEN3_INCLUDE_DIRS})
 
 set(intent_sharing_sources
     model/road-geometry.cc
@@ -14,6 +16,16 @@ set(intent_sharing_sources
     model/traffic-stepper.cc
     model/highway-traffic.cc
     model/highway-mobility-model.cc
+    model/trajectory.cc
+    model/predicted-scene.cc
+    model/trajectory-predictor.cc
+    model/constant-speed-predictor.cc
+    model/kinematic-history.cc
+    model/constant-acceleration-predictor.cc
+    model/intent-predictor.cc
+    model/lane-change-trigger.cc
+    model/coordination-manager.cc
+    model/coordination-controller.cc
     helper/highway-traffic-helper.cc
 )
 
@@ -27,6 +39,18 @@ set(intent_sharing_headers
     model/traffic-stepper.h
     model/highway-traffic.h
     model/highway-mobility-model.h
+    model/trajectory.h
+    model/predicted-scene.h
+    model/trajectory-predictor.h
+    model/constant-speed-predictor.h
+    model/kinematic-history.h
+    model/constant-acceleration-predictor.h
+    model/intent-predictor.h
+    model/lane-change-trigger.h
+    model/coordination-record.h
+    model/coordination-transport.h
+    model/coordination-manager.h
+    model/coordination-controller.h
     helper/highway-traffic-helper.h
 )
 
@@ -36,6 +60,10 @@ set(intent_sharing_test_sources
     test/mobil-model-test-suite.cc
     test/traffic-stepper-test-suite.cc
     test/highway-traffic-test-suite.cc
+    test/trajectory-test-suite.cc
+    test/predictor-test-suite.cc
+    test/trigger-test-suite.cc
+    test/coordination-test-suite.cc
 )
 
 build_lib(

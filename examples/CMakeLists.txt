@@ -5,3 +5,17 @@ build_lib_example(
   LIBRARIES_TO_LINK ${libintent-sharing}
                     ${libcore}
 )
+
+build_lib_example(
+  NAME traffic-benchmark
+  SOURCE_FILES traffic-benchmark.cc
+  LIBRARIES_TO_LINK ${libintent-sharing}
+                    ${libcore}
+)
+
+build_lib_example(
+  NAME prediction-benchmark
+  SOURCE_FILES prediction-benchmark.cc
+  LIBRARIES_TO_LINK ${libintent-sharing}
+                    ${libcore}
+)

@@ -6,18 +6,23 @@
  * \file
  * \ingroup intent-sharing
  * The study's scenario: a periodic six-lane highway with IDM + MOBIL traffic of cars and
- * trucks, with or without an obstacle. Prints vehicles, mean speed and flow per lane and lane
- * changes per vehicle-hour, measured after the warm-up.
+ * trucks, with or without an obstacle, where every vehicle checks every 100 ms whether to
+ * start a coordinated lane change, with the chosen predictor (ideal channel). Prints, for the
+ * time after the warm-up: vehicles, mean speed and flow per lane, lane changes per
+ * vehicle-hour, successful and unsuccessful coordinations per vehicle-hour and in percent,
+ * and quantiles of intended minus actual lane-change time.
  *
- *   ./ns3 run highway-intent --density=25 --scenario=obstacle --duration=300
+ *   ./ns3 run highway-intent --density=25 --predictor=intent --duration=300
  */
 
 #include "ns3/core-module.h"
 #include "ns3/highway-traffic-helper.h"
 #include "ns3/intent-sharing-module.h"
 
+#include <algorithm>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <stdexcept>
 #include <vector>
 
@@ -31,12 +36,16 @@ namespace
 /// Every parameter of a run, filled from the command line and checked before anything runs.
 struct Parameters
 {
-    std::string scenario = "no-obstacle"; //!< no-obstacle | obstacle
-    double density = 25.0;                //!< vehicles per km per lane
-    double duration = 300.0;              //!< measured time after the warm-up [s]
-    double warmup = 120.0;                //!< warm-up [s]
-    double length = 5000.0;               //!< road length [m]
-    double truckShare = 0.2;              //!< share of trucks
+    std::string scenario = "no-obstacle";  //!< no-obstacle | obstacle
+    double density = 25.0;                 //!< vehicles per km per lane
+    double duration = 300.0;               //!< measured time after the warm-up [s]
+    double warmup = 120.0;                 //!< warm-up [s]
+    double length = 5000.0;                //!< road length [m]
+    double truckShare = 0.2;               //!< share of trucks
+    std::string predictor = "baseline";    //!< baseline | baseline-ca | intent
+    double dPred = 500.0;                  //!< intent window ahead [m]
+    std::string benefit = "own-gain";      //!< own-gain | full-incentive
+    std::string directions = "overtaking"; //!< overtaking | both
 
     /// \return an empty string if valid, else what is wrong
     std::string Validate() const
@@ -64,6 +73,23 @@ struct Parameters
         if (!(truckShare >= 0.0 && truckShare <= 1.0))
         {
             return "--truckShare must be within [0, 1]";
+        }
+        CoordinationController::Predictor pr;
+        if (!CoordinationController::ParsePredictor(predictor, pr))
+        {
+            return "unknown --predictor=" + predictor + " (use baseline, baseline-ca or intent)";
+        }
+        if (!(dPred > 0.0))
+        {
+            return "--dPred must be > 0 m";
+        }
+        if (benefit != "own-gain" && benefit != "full-incentive")
+        {
+            return "unknown --benefit=" + benefit + " (use own-gain or full-incentive)";
+        }
+        if (directions != "overtaking" && directions != "both")
+        {
+            return "unknown --directions=" + directions + " (use overtaking or both)";
         }
         return "";
     }
@@ -109,6 +135,10 @@ main(int argc, char* argv[])
     cmd.AddValue("warmup", "warm-up before measuring [s]", p.warmup);
     cmd.AddValue("length", "road length [m]", p.length);
     cmd.AddValue("truckShare", "share of trucks", p.truckShare);
+    cmd.AddValue("predictor", "baseline, baseline-ca or intent", p.predictor);
+    cmd.AddValue("dPred", "intent predictor window ahead of the ego [m]", p.dPred);
+    cmd.AddValue("benefit", "own-gain or full-incentive", p.benefit);
+    cmd.AddValue("directions", "overtaking or both", p.directions);
     cmd.Parse(argc, argv);
 
     std::string error = p.Validate();
@@ -135,6 +165,13 @@ main(int argc, char* argv[])
         return 1;
     }
     NodeContainer vehicles = helper.Install(traffic);
+
+    Ptr<CoordinationController> coordination = CreateObject<CoordinationController>();
+    coordination->SetAttribute("Predictor", StringValue(p.predictor));
+    coordination->SetAttribute("DPred", DoubleValue(p.dPred));
+    coordination->SetAttribute("Benefit", StringValue(p.benefit));
+    coordination->SetAttribute("Directions", StringValue(p.directions));
+    coordination->Install(traffic);
 
     const RoadGeometry& road = traffic->GetRoad();
     LaneStats stats;
@@ -175,7 +212,66 @@ main(int argc, char* argv[])
                   << "\n";
     }
     std::cout << "lane changes per vehicle-hour: " << traffic->GetLaneChangeCount() / vehicleHours
-              << std::endl;
+              << "\n";
+
+    // Coordinations triggered after the warm-up and ended before the end of the run.
+    uint32_t ok = 0;
+    uint32_t failedNegotiation = 0;
+    uint32_t failedExecution = 0;
+    std::vector<double> offsets;
+    std::map<std::string, uint32_t> reasons;
+    for (const CoordinationRecord& r : coordination->GetRecords())
+    {
+        if (r.triggerTime + 1e-9 < p.warmup)
+        {
+            continue;
+        }
+        reasons[std::string(CoordinationRecord::OutcomeName(r.outcome)) + "/" +
+                CoordinationRecord::ReasonName(r.reason)]++;
+        if (r.outcome == CoordinationRecord::SUCCESSFUL)
+        {
+            ++ok;
+            offsets.push_back(r.intendedTime - r.actualTime);
+        }
+        else if (r.outcome == CoordinationRecord::UNSUCCESSFUL_NEGOTIATION)
+        {
+            ++failedNegotiation;
+        }
+        else
+        {
+            ++failedExecution;
+        }
+    }
+    const uint32_t total = ok + failedNegotiation + failedExecution;
+    const uint32_t failed = failedNegotiation + failedExecution;
+    std::cout << "predictor " << coordination->GetPredictorName() << ", benefit " << p.benefit
+              << ", directions " << p.directions << ", dPred " << p.dPred << " m\n"
+              << "coordinations: " << total << " (" << coordination->GetActive().size()
+              << " still active at the end, not counted)\n"
+              << "successful per vehicle-hour: " << ok / vehicleHours << "\n"
+              << "unsuccessful per vehicle-hour: " << failed / vehicleHours << " (negotiation "
+              << failedNegotiation / vehicleHours << ", execution "
+              << failedExecution / vehicleHours << ")\n"
+              << "successful: " << (total ? 100.0 * ok / total : 0.0) << " %\n";
+    for (const auto& [name, count] : reasons)
+    {
+        std::cout << "  " << name << ": " << count << "\n";
+    }
+    std::sort(offsets.begin(), offsets.end());
+    if (!offsets.empty())
+    {
+        std::cout << std::setprecision(2) << "intended - actual lane-change time [s]:";
+        for (double q : {0.1, 0.25, 0.5, 0.75, 0.9})
+        {
+            size_t k = std::min(offsets.size() - 1,
+                                static_cast<size_t>(std::floor(q * (offsets.size() - 1) + 0.5)));
+            std::cout << " p" << static_cast<int>(q * 100) << " " << offsets[k];
+        }
+        std::cout << "\n";
+    }
+    std::cout << "trigger checks " << coordination->GetCounters().checks << ", predictions "
+              << coordination->GetCounters().predictions << ", triggers "
+              << coordination->GetCounters().triggers << std::endl;
     Simulator::Destroy();
     return 0;
 }

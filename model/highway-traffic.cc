@@ -89,123 +89,130 @@ HighwayTraffic::GetTypeId()
     // Defaults and their sources: doc/intent-sharing.rst, "Parameters".
     const ClassDefaults car{120.0 / 3.6, 1.5, 1.0, 1.5, 2.0, 5.0, 0.2, 0.1, 0.3, 4.0, 1000};
     const ClassDefaults truck{80.0 / 3.6, 1.7, 0.4, 1.5, 2.0, 12.0, 0.2, 0.1, 0.3, 4.0, 1};
-    static TypeId tid =
-        TypeId("ns3::HighwayTraffic")
-            .SetParent<Object>()
-            .SetGroupName("IntentSharing")
-            .AddConstructor<HighwayTraffic>()
-            .AddAttribute("RoadLength",
-                          "Length L of the periodic highway [m]",
-                          DoubleValue(5000.0),
-                          MakeDoubleAccessor(&HighwayTraffic::m_length),
-                          MakeDoubleChecker<double>(1.0))
-            .AddAttribute("LanesPerDirection",
-                          "Lanes in each direction",
-                          UintegerValue(3),
-                          MakeUintegerAccessor(&HighwayTraffic::m_lanes),
-                          MakeUintegerChecker<uint32_t>(1, 8))
-            .AddAttribute("Directions",
-                          "Directions of travel (1 or 2)",
-                          UintegerValue(2),
-                          MakeUintegerAccessor(&HighwayTraffic::m_directions),
-                          MakeUintegerChecker<uint32_t>(1, 2))
-            .AddAttribute("LaneWidth",
-                          "Lane width [m]",
-                          DoubleValue(3.5),
-                          MakeDoubleAccessor(&HighwayTraffic::m_laneWidth),
-                          MakeDoubleChecker<double>(0.1))
-            .AddAttribute("MedianWidth",
-                          "Width of the median between the carriageways [m]",
-                          DoubleValue(3.0),
-                          MakeDoubleAccessor(&HighwayTraffic::m_medianWidth),
-                          MakeDoubleChecker<double>(0.0))
-            .AddAttribute("TimeStep",
-                          "Time step of the traffic update",
-                          TimeValue(MilliSeconds(100)),
-                          MakeTimeAccessor(&HighwayTraffic::m_timeStep),
-                          MakeTimeChecker(MilliSeconds(1)))
-            .AddAttribute("LaneChangeInterval",
-                          "Time between two MOBIL decisions of a vehicle",
-                          TimeValue(Seconds(1.0)),
-                          MakeTimeAccessor(&HighwayTraffic::m_laneChangeInterval),
-                          MakeTimeChecker(MilliSeconds(1)))
-            .AddAttribute("KeepRightRule",
-                          "Forbid passing on the right above CriticalSpeed (European rule)",
-                          BooleanValue(true),
-                          MakeBooleanAccessor(&HighwayTraffic::m_keepRight),
-                          MakeBooleanChecker())
-            .AddAttribute("CriticalSpeed",
-                          "Speed above which passing on the right is forbidden [m/s]",
-                          DoubleValue(60.0 / 3.6),
-                          MakeDoubleAccessor(&HighwayTraffic::m_criticalSpeed),
-                          MakeDoubleChecker<double>(0.0))
-            .AddAttribute("MandatoryDistance",
-                          "Distance to an obstacle ahead within which vehicles must merge out of "
-                          "its lane and none may merge in [m]",
-                          DoubleValue(300.0),
-                          MakeDoubleAccessor(&HighwayTraffic::m_mandatoryDistance),
-                          MakeDoubleChecker<double>(0.0))
-            .AddAttribute("MandatoryBias",
-                          "Extra MOBIL incentive to leave a lane blocked by an obstacle [m/s^2]",
-                          DoubleValue(2.0),
-                          MakeDoubleAccessor(&HighwayTraffic::m_mandatoryBias),
-                          MakeDoubleChecker<double>(0.0))
-            .AddAttribute("Density",
-                          "Vehicles per km and lane at population",
-                          DoubleValue(25.0),
-                          MakeDoubleAccessor(&HighwayTraffic::m_density),
-                          MakeDoubleChecker<double>())
-            .AddAttribute("TruckShare",
-                          "Share of trucks among the vehicles",
-                          DoubleValue(0.2),
-                          MakeDoubleAccessor(&HighwayTraffic::m_truckShare),
-                          MakeDoubleChecker<double>(0.0, 1.0))
-            .AddAttribute("DesiredSpeedSpread",
-                          "Desired speeds are uniform within +/- this fraction of the class mean",
-                          DoubleValue(0.2),
-                          MakeDoubleAccessor(&HighwayTraffic::m_speedSpread),
-                          MakeDoubleChecker<double>(0.0, 0.99))
-            .AddAttribute("Obstacle",
-                          "Place one stationary obstacle (the obstacle scenario)",
-                          BooleanValue(false),
-                          MakeBooleanAccessor(&HighwayTraffic::m_obstacle),
-                          MakeBooleanChecker())
-            .AddAttribute("ObstaclePosition",
-                          "Position of the obstacle's front along its direction [m]",
-                          DoubleValue(2500.0),
-                          MakeDoubleAccessor(&HighwayTraffic::m_obstaclePosition),
-                          MakeDoubleChecker<double>(0.0))
-            .AddAttribute("ObstacleDirection",
-                          "Direction of the obstacle",
-                          UintegerValue(0),
-                          MakeUintegerAccessor(&HighwayTraffic::m_obstacleDirection),
-                          MakeUintegerChecker<uint32_t>(0, 1))
-            .AddAttribute("ObstacleLane",
-                          "Lane of the obstacle (0 is the rightmost)",
-                          UintegerValue(0),
-                          MakeUintegerAccessor(&HighwayTraffic::m_obstacleLane),
-                          MakeUintegerChecker<uint32_t>())
-            .AddAttribute("ObstacleLength",
-                          "Length of the obstacle [m]",
-                          DoubleValue(5.0),
-                          MakeDoubleAccessor(&HighwayTraffic::m_obstacleLength),
-                          MakeDoubleChecker<double>(0.1))
-            .AddTraceSource("LaneChange",
-                            "A vehicle changed lanes",
-                            MakeTraceSourceAccessor(&HighwayTraffic::m_laneChangeTrace),
-                            "ns3::HighwayTraffic::LaneChangeTracedCallback")
-            .AddTraceSource("Step",
-                            "A traffic step ended (lane changes included)",
-                            MakeTraceSourceAccessor(&HighwayTraffic::m_stepTrace),
-                            "ns3::HighwayTraffic::StepTracedCallback");
-    INTENT_SHARING_CLASS_ATTRIBUTES(tid, "Car", car, car);
-    INTENT_SHARING_CLASS_ATTRIBUTES(tid, "Truck", truck, truck);
+    static TypeId tid = [&car, &truck]() {
+        TypeId t =
+            TypeId("ns3::HighwayTraffic")
+                .SetParent<Object>()
+                .SetGroupName("IntentSharing")
+                .AddConstructor<HighwayTraffic>()
+                .AddAttribute("RoadLength",
+                              "Length L of the periodic highway [m]",
+                              DoubleValue(5000.0),
+                              MakeDoubleAccessor(&HighwayTraffic::m_length),
+                              MakeDoubleChecker<double>(1.0))
+                .AddAttribute("LanesPerDirection",
+                              "Lanes in each direction",
+                              UintegerValue(3),
+                              MakeUintegerAccessor(&HighwayTraffic::m_lanes),
+                              MakeUintegerChecker<uint32_t>(1, 8))
+                .AddAttribute("Directions",
+                              "Directions of travel (1 or 2)",
+                              UintegerValue(2),
+                              MakeUintegerAccessor(&HighwayTraffic::m_directions),
+                              MakeUintegerChecker<uint32_t>(1, 2))
+                .AddAttribute("LaneWidth",
+                              "Lane width [m]",
+                              DoubleValue(3.5),
+                              MakeDoubleAccessor(&HighwayTraffic::m_laneWidth),
+                              MakeDoubleChecker<double>(0.1))
+                .AddAttribute("MedianWidth",
+                              "Width of the median between the carriageways [m]",
+                              DoubleValue(3.0),
+                              MakeDoubleAccessor(&HighwayTraffic::m_medianWidth),
+                              MakeDoubleChecker<double>(0.0))
+                .AddAttribute("TimeStep",
+                              "Time step of the traffic update",
+                              TimeValue(MilliSeconds(100)),
+                              MakeTimeAccessor(&HighwayTraffic::m_timeStep),
+                              MakeTimeChecker(MilliSeconds(1)))
+                .AddAttribute("LaneChangeInterval",
+                              "Time between two MOBIL decisions of a vehicle",
+                              TimeValue(Seconds(1.0)),
+                              MakeTimeAccessor(&HighwayTraffic::m_laneChangeInterval),
+                              MakeTimeChecker(MilliSeconds(1)))
+                .AddAttribute("KeepRightRule",
+                              "Forbid passing on the right above CriticalSpeed (European rule)",
+                              BooleanValue(true),
+                              MakeBooleanAccessor(&HighwayTraffic::m_keepRight),
+                              MakeBooleanChecker())
+                .AddAttribute("CriticalSpeed",
+                              "Speed above which passing on the right is forbidden [m/s]",
+                              DoubleValue(60.0 / 3.6),
+                              MakeDoubleAccessor(&HighwayTraffic::m_criticalSpeed),
+                              MakeDoubleChecker<double>(0.0))
+                .AddAttribute(
+                    "MandatoryDistance",
+                    "Distance to an obstacle ahead within which vehicles must merge out of "
+                    "its lane and none may merge in [m]",
+                    DoubleValue(300.0),
+                    MakeDoubleAccessor(&HighwayTraffic::m_mandatoryDistance),
+                    MakeDoubleChecker<double>(0.0))
+                .AddAttribute(
+                    "MandatoryBias",
+                    "Extra MOBIL incentive to leave a lane blocked by an obstacle [m/s^2]",
+                    DoubleValue(2.0),
+                    MakeDoubleAccessor(&HighwayTraffic::m_mandatoryBias),
+                    MakeDoubleChecker<double>(0.0))
+                .AddAttribute("Density",
+                              "Vehicles per km and lane at population",
+                              DoubleValue(25.0),
+                              MakeDoubleAccessor(&HighwayTraffic::m_density),
+                              MakeDoubleChecker<double>())
+                .AddAttribute("TruckShare",
+                              "Share of trucks among the vehicles",
+                              DoubleValue(0.2),
+                              MakeDoubleAccessor(&HighwayTraffic::m_truckShare),
+                              MakeDoubleChecker<double>(0.0, 1.0))
+                .AddAttribute(
+                    "DesiredSpeedSpread",
+                    "Desired speeds are uniform within +/- this fraction of the class mean",
+                    DoubleValue(0.2),
+                    MakeDoubleAccessor(&HighwayTraffic::m_speedSpread),
+                    MakeDoubleChecker<double>(0.0, 0.99))
+                .AddAttribute("Obstacle",
+                              "Place one stationary obstacle (the obstacle scenario)",
+                              BooleanValue(false),
+                              MakeBooleanAccessor(&HighwayTraffic::m_obstacle),
+                              MakeBooleanChecker())
+                .AddAttribute("ObstaclePosition",
+                              "Position of the obstacle's front along its direction [m]",
+                              DoubleValue(2500.0),
+                              MakeDoubleAccessor(&HighwayTraffic::m_obstaclePosition),
+                              MakeDoubleChecker<double>(0.0))
+                .AddAttribute("ObstacleDirection",
+                              "Direction of the obstacle",
+                              UintegerValue(0),
+                              MakeUintegerAccessor(&HighwayTraffic::m_obstacleDirection),
+                              MakeUintegerChecker<uint32_t>(0, 1))
+                .AddAttribute("ObstacleLane",
+                              "Lane of the obstacle (0 is the rightmost)",
+                              UintegerValue(0),
+                              MakeUintegerAccessor(&HighwayTraffic::m_obstacleLane),
+                              MakeUintegerChecker<uint32_t>())
+                .AddAttribute("ObstacleLength",
+                              "Length of the obstacle [m]",
+                              DoubleValue(5.0),
+                              MakeDoubleAccessor(&HighwayTraffic::m_obstacleLength),
+                              MakeDoubleChecker<double>(0.1))
+                .AddTraceSource("LaneChange",
+                                "A vehicle changed lanes",
+                                MakeTraceSourceAccessor(&HighwayTraffic::m_laneChangeTrace),
+                                "ns3::HighwayTraffic::LaneChangeTracedCallback")
+                .AddTraceSource("Step",
+                                "A traffic step ended (lane changes included)",
+                                MakeTraceSourceAccessor(&HighwayTraffic::m_stepTrace),
+                                "ns3::HighwayTraffic::StepTracedCallback");
+        INTENT_SHARING_CLASS_ATTRIBUTES(t, "Car", car, car);
+        INTENT_SHARING_CLASS_ATTRIBUTES(t, "Truck", truck, truck);
+        return t;
+    }();
     return tid;
 }
 
 HighwayTraffic::HighwayTraffic()
     : m_obstacleId(TrafficState::NONE),
-      m_laneChanges(0)
+      m_laneChanges(0),
+      m_directedBenefit(MobilModel::OWN_GAIN)
 {
     NS_LOG_FUNCTION(this);
     m_uniform = CreateObject<UniformRandomVariable>();
@@ -280,6 +287,7 @@ HighwayTraffic::BuildConfig() const
     c.criticalSpeed = m_criticalSpeed;
     c.mandatoryDistance = m_mandatoryDistance;
     c.mandatoryBias = m_mandatoryBias;
+    c.directedBenefit = m_directedBenefit;
     return c;
 }
 
@@ -531,6 +539,15 @@ HighwayTraffic::SetDirectedLane(uint32_t id, int32_t lane)
 {
     NS_LOG_FUNCTION(this << id << lane);
     m_state.SetDirectedLane(id, lane);
+}
+
+void
+HighwayTraffic::SetDirectedBenefit(MobilModel::Benefit benefit)
+{
+    m_directedBenefit = benefit;
+    TrafficStepper::Config c = m_stepper.GetConfig();
+    c.directedBenefit = benefit;
+    m_stepper.SetConfig(c);
 }
 
 void

@@ -106,6 +106,23 @@ class HighwayTraffic : public Object
         return m_stepper;
     }
 
+    /**
+     * \brief The state itself, for a controller that imposes profiles and directs lane
+     * changes in state time (CoordinationController). Others use the const accessor.
+     * \return the traffic state
+     */
+    TrafficState& GetControlState()
+    {
+        return m_state;
+    }
+
+    /**
+     * \brief Sets what "beneficial" means for directed lane changes (it must match the
+     * trigger's definition).
+     * \param benefit the definition
+     */
+    void SetDirectedBenefit(MobilModel::Benefit benefit);
+
     /// \return the road
     const RoadGeometry& GetRoad() const
     {

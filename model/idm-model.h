@@ -13,20 +13,23 @@ namespace ns3
 /**
  * \brief The Intelligent Driver Model (Treiber, Hennecke, Helbing 2000) in closed form.
  *
- * dv/dt = a [1 - (v/v0)^delta - (s*/s)^2],  s* = s0 + max(0, v T + v dv / (2 sqrt(a b))),
- * with dv = v - v_leader the approach rate and s the bumper-to-bumper gap. Plain C++;
-the* traffic stepper evaluates the same expression over whole arrays.*/ class IdmModel
+ * dv/dt = a [1 - (v/v0)^delta - (s_star/s)^2] with the desired gap
+ * s_star = s0 + max(0, v T + v dv / (2 sqrt(a b))), dv = v - v_leader the approach rate and
+ * s the bumper-to-bumper gap. Plain C++; the traffic stepper evaluates the same expression
+ * over whole arrays.
+ */
+class IdmModel
 {
   public:
     /**
-     * \brief Desired dynamic gap s*.
+     * \brief Desired dynamic gap s_star.
      * \param v own speed [m/s]
      * \param dv approach rate v - v_leader [m/s]
      * \param T time gap [s]
      * \param a maximum acceleration [m/s^2]
      * \param b comfortable deceleration [m/s^2]
      * \param s0 minimum gap [m]
-     * \return s* [m]
+     * \return s_star [m]
      */
     static double DesiredGap(double v, double dv, double T, double a, double b, double s0)
     {

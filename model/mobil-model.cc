@@ -7,6 +7,8 @@
 #include "traffic-state.h"
 #include "traffic-stepper.h"
 
+#include <algorithm>
+
 namespace ns3
 {
 
@@ -42,26 +44,37 @@ MobilModel::Evaluate(const TrafficState& st,
     }
     e.allowed = true;
 
+    // A merge out of a lane blocked just ahead by an obstacle is mandatory: it accepts
+    // harder braking (otherwise a vehicle stopped behind the obstacle may wait for ever).
+    uint32_t leader = st.Leader(i);
+    bool blocked = leader != TrafficState::NONE && st.GetParams(leader).IsObstacle() &&
+                   st.Gap(i, leader) < mandatory;
+    double bSafe = blocked
+                       ? std::max(p.safeDeceleration, stepper.GetConfig().mandatorySafeDeceleration)
+                       : p.safeDeceleration;
+
     // Safety: no overlap, and nobody (the changer included) brakes harder than b_safe.
-    bool gapsOk = (newLeader == TrafficState::NONE || st.Gap(i, newLeader) > 0.0) &&
-                  (newFollower == TrafficState::NONE || st.Gap(newFollower, i) > 0.0);
     e.newOwnAcc = stepper.Acceleration(st, i, glNew, newLeader, i);
     double ownIdmNew = stepper.IdmAcceleration(st, i, newLeader);
+    e.frontSafe =
+        (newLeader == TrafficState::NONE || st.Gap(i, newLeader) > 0.0) && ownIdmNew >= -bSafe;
     double aNewFollowerBefore = 0.0;
+    e.rearSafe = true;
     if (newFollower != TrafficState::NONE)
     {
         e.newFollowerAcc = stepper.IdmAcceleration(st, newFollower, i);
-        aNewFollowerBefore = stepper.IdmAcceleration(st, newFollower, newLeader);
+        // In a lane holding a single vehicle it is both the new leader and the new follower.
+        aNewFollowerBefore =
+            stepper.IdmAcceleration(st,
+                                    newFollower,
+                                    newLeader == newFollower ? TrafficState::NONE : newLeader);
+        e.rearSafe = st.Gap(newFollower, i) > 0.0 && e.newFollowerAcc >= -bSafe;
     }
-    e.safe = gapsOk && ownIdmNew >= -p.safeDeceleration &&
-             (newFollower == TrafficState::NONE || e.newFollowerAcc >= -p.safeDeceleration);
+    e.safe = e.frontSafe && e.rearSafe;
 
     // Incentive.
-    uint32_t leader = st.Leader(i);
     double accNow = stepper.Acceleration(st, i, glCur, leader, i);
     e.ownGain = e.newOwnAcc - accNow;
-    bool blocked = leader != TrafficState::NONE && st.GetParams(leader).IsObstacle() &&
-                   st.Gap(i, leader) < mandatory;
     double politeness = blocked ? 0.0 : p.politeness;
     double delta;
     if (lane > cur)

@@ -11,76 +11,79 @@
 namespace ns3
 {
 
+RoadGeometry::RoadGeometry(double length,
+                           uint32_t lanesPerDirection,
+                           double laneWidth,
+                           uint32_t directions,
+                           bool periodic,
+                           double medianWidth)
+    : m_length(length),
+      m_lanes(lanesPerDirection),
+      m_laneWidth(laneWidth),
+      m_directions(directions),
+      m_periodic(periodic),
+      m_median(medianWidth)
 {
-    RoadGeometry::RoadGeometry(double length,
-                               uint32_t lanesPerDirection,
-                               double laneWidth,
-                               uint32_t directions,
-                               bool periodic,
-                               double medianWidth)
-        : m_length(length),
-          m_lanes(lanesPerDirection),
-          m_laneWidth(laneWidth),
-          m_directions(directions),
-          m_periodic(periodic),
-          m_median(medianWidth)
+    if (!(length > 0.0) || lanesPerDirection == 0 || !(laneWidth > 0.0) || directions == 0 ||
+        directions > 2 || medianWidth < 0.0)
     {
-        if (!(length > 0.0) || lanesPerDirection == 0 || !(laneWidth > 0.0) || directions == 0 ||
-            directions > 2 || medianWidth < 0.0)
-        {
-            throw std::invalid_argument("RoadGeometry: invalid road (length " +
-                                        std::to_string(length) + " m, " +
-                                        std::to_string(lanesPerDirection) + " lanes, " +
-                                        std::to_string(directions) + " directions)");
-        }
+        throw std::invalid_argument("RoadGeometry: invalid road (length " + std::to_string(length) +
+                                    " m, " + std::to_string(lanesPerDirection) + " lanes, " +
+                                    std::to_string(directions) + " directions)");
     }
+}
 
-    double RoadGeometry::Wrap(double s) const
+double
+RoadGeometry::Wrap(double s) const
+{
+    if (!m_periodic)
     {
-        if (!m_periodic)
-        {
-            return s;
-        }
-        double w = std::fmod(s, m_length);
-        if (w < 0.0)
-        {
-            w += m_length;
-        }
-        // fmod of a value just below zero can round to L itself.
-        return w >= m_length ? 0.0 : w;
+        return s;
     }
+    double w = std::fmod(s, m_length);
+    if (w < 0.0)
+    {
+        w += m_length;
+    }
+    // fmod of a value just below zero can round to L itself.
+    return w >= m_length ? 0.0 : w;
+}
 
-    double RoadGeometry::Ahead(double sRear, double sFront) const
+double
+RoadGeometry::Ahead(double sRear, double sFront) const
+{
+    double d = sFront - sRear;
+    if (!m_periodic)
     {
-        double d = sFront - sRear;
-        if (!m_periodic)
-        {
-            return d;
-        }
-        return Wrap(d);
+        return d;
     }
+    return Wrap(d);
+}
 
-    double RoadGeometry::Signed(double a, double b) const
+double
+RoadGeometry::Signed(double a, double b) const
+{
+    double d = b - a;
+    if (!m_periodic)
     {
-        double d = b - a;
-        if (!m_periodic)
-        {
-            return d;
-        }
-        d = Wrap(d);
-        return d >= 0.5 * m_length ? d - m_length : d;
+        return d;
     }
+    d = Wrap(d);
+    return d >= 0.5 * m_length ? d - m_length : d;
+}
 
-    double RoadGeometry::X(uint32_t direction, double s) const
-    {
-        return direction == 0 ? s : m_length - s;
-    }
+double
+RoadGeometry::X(uint32_t direction, double s) const
+{
+    return direction == 0 ? s : m_length - s;
+}
 
-    double RoadGeometry::Y(uint32_t direction, double lane) const
-    {
-        // Lane 0 is the outermost lane: the farthest from the median on the driver's right.
-        double offset = 0.5 * m_median + (m_lanes - 0.5 - lane) * m_laneWidth;
-        return direction == 0 ? -offset : offset;
-    }
+double
+RoadGeometry::Y(uint32_t direction, double lane) const
+{
+    // Lane 0 is the outermost lane: the farthest from the median on the driver's right.
+    double offset = 0.5 * m_median + (m_lanes - 0.5 - lane) * m_laneWidth;
+    return direction == 0 ? -offset : offset;
+}
 
 } // namespace ns3

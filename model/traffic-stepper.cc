@@ -20,6 +20,11 @@ namespace
 constexpr double FREE_GAP = 1e12;
 } // namespace
 
+TrafficStepper::TrafficStepper()
+{
+    SetConfig(Config());
+}
+
 TrafficStepper::TrafficStepper(const Config& config)
 {
     SetConfig(config);

@@ -35,6 +35,7 @@ class TrafficStepper
         double criticalSpeed = 60.0 / 3.6; //!< vCrit of the keep-right rule [m/s]
         double mandatoryDistance = 300.0;  //!< look-ahead at which an obstacle forces a merge [m]
         double mandatoryBias = 2.0;        //!< extra incentive to leave a blocked lane [m/s^2]
+        double mandatorySafeDeceleration = 6.0; //!< b_safe of a merge out of a blocked lane
         MobilModel::Benefit directedBenefit = MobilModel::OWN_GAIN; //!< directed changes
     };
 
@@ -47,8 +48,11 @@ class TrafficStepper
         bool directed;     //!< taken as a directed (coordinated) change
     };
 
+    /// Default settings.
+    TrafficStepper();
+
     /// \param config settings
-    explicit TrafficStepper(const Config& config = Config());
+    explicit TrafficStepper(const Config& config);
 
     /// \return the settings
     const Config& GetConfig() const

@@ -1,21 +1,24 @@
-#!/ usr / bin / env python3
-#SPDX - License - Identifier : GPL - 2.0 - only
+#! /usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-only
 
-#A list of C++ examples to run in order to ensure that they remain
-#buildable and runnable over time.Each tuple in the list contains
+# A list of C++ examples to run in order to ensure that they remain
+# buildable and runnable over time.  Each tuple in the list contains
 #
-#(example_name, do_run, do_valgrind_run).
+#     (example_name, do_run, do_valgrind_run).
 #
-#See test.py for more information.
-cpp_examples =
-    [
-        ("highway-intent --length=3000", "True", "False"),
-    ]
+# See test.py for more information.
+cpp_examples = [
+    ("highway-intent --length=3000", "True", "False"),
+    ("highway-intent --duration=60 --warmup=30 --predictor=intent", "True", "False"),
+    ("highway-intent --duration=60 --warmup=30 --predictor=baseline-ca --scenario=obstacle", "True", "False"),
+    ("traffic-benchmark --seconds=10", "True", "False"),
+    ("prediction-benchmark --seconds=5 --warmup=5", "True", "False"),
+]
 
-#A list of Python examples to run in order to ensure that they remain
-#runnable over time.Each tuple in the list contains
+# A list of Python examples to run in order to ensure that they remain
+# runnable over time.  Each tuple in the list contains
 #
-#(example_name, do_run).
+#     (example_name, do_run).
 #
-#See test.py for more information.
-    python_examples = []
+# See test.py for more information.
+python_examples = []

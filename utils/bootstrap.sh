@@ -159,9 +159,12 @@ link_module() {
 }
 
 ccache_env() {
-    # Paths differ between clones; make ccache hash them relative to the tree.
+    # Paths differ between clones: ccache hashes them relative to the tree, ignores the
+    # compile directory and ns-3's PROJECT_SOURCE_PATH define (set on every file, used by
+    # none), so that a second clone on the same machine hits the cache for all of ns-3.
     export CCACHE_BASEDIR="$TREE"
     export CCACHE_NOHASHDIR=1
+    export CCACHE_IGNOREOPTIONS='-DPROJECT_SOURCE_PATH=*'
     export CCACHE_SLOPPINESS=${CCACHE_SLOPPINESS:-pch_defines,time_macros,include_file_mtime,include_file_ctime}
     export CCACHE_MAXSIZE=${CCACHE_MAXSIZE:-8G}
 }
@@ -181,8 +184,10 @@ configure_tree() {
         profile_flags="--build-profile=default"
     fi
     log "configuring ns-$NS3_VERSION ($PROFILE): modules $MODULES"
+    # Precompiled headers are off: a header precompiled in one clone differs from another
+    # clone's, which would defeat ccache across clones.
     (cd "$TREE" && ./ns3 configure -G Ninja $profile_flags --enable-examples --enable-tests \
-        --disable-python-bindings --disable-gtk --disable-werror \
+        --disable-python-bindings --disable-gtk --disable-werror --disable-precompiled-headers \
         --enable-modules="$MODULES" --filter-module-examples-and-tests=intent-sharing \
         >"$TREE/configure.log" 2>&1) ||
         {

@@ -1,0 +1,111 @@
+/*
+ * SPDX-License-Identifier: GPL-2.0-only
+ */
+
+#ifndef INTENT_SHARING_COORDINATION_RECORD_H
+#define INTENT_SHARING_COORDINATION_RECORD_H
+
+#include <cmath>
+#include <cstdint>
+
+namespace ns3
+{
+
+/**
+ * \brief Everything a run records about one coordination (HV and RV, timing, outcome).
+ */
+struct CoordinationRecord
+{
+    /// Where the coordination stands, or how it ended.
+    enum Outcome : uint8_t
+    {
+        NEGOTIATING = 0,              //!< Request sent, no Response yet
+        EXECUTING = 1,                //!< agreed: the RV yields, the HV waits for its gap
+        SUCCESSFUL = 2,               //!< the HV completed the intended lane change
+        UNSUCCESSFUL_NEGOTIATION = 3, //!< no agreement
+        UNSUCCESSFUL_EXECUTION = 4,   //!< agreed, but the lane change did not happen
+    };
+
+    /// Why it ended.
+    enum Reason : uint8_t
+    {
+        NONE = 0,                    //!< still active
+        LANE_CHANGED = 1,            //!< success
+        TIMEOUT = 2,                 //!< completion estimate + margin passed
+        NOT_BENEFICIAL = 3,          //!< the HV's lane change stopped being beneficial
+        CHANGED_LANES_ELSEWHERE = 4, //!< the HV changed to another lane
+        RV_BUSY = 5,                 //!< the RV takes part in another coordination
+        NO_RESPONSE = 6,             //!< no Response within the negotiation timeout
+    };
+
+    uint32_t id = 0;               //!< coordination number in the run
+    uint32_t hv = 0;               //!< host vehicle identifier
+    uint32_t rv = 0;               //!< remote vehicle identifier
+    uint32_t direction = 0;        //!< direction of travel
+    uint32_t fromLane = 0;         //!< HV lane at the trigger
+    uint32_t targetLane = 0;       //!< target lane
+    double triggerTime = 0.0;      //!< [s]
+    double triggerPosition = 0.0;  //!< HV position along its direction at the trigger [m]
+    double intendedTime = 0.0;     //!< intended lane-change time [s]
+    double completionTime = 0.0;   //!< estimated maneuver completion [s]
+    double timeoutTime = 0.0;      //!< execution timeout [s]
+    double actualTime = NAN;       //!< actual lane-change time [s] (NaN if none)
+    double endTime = NAN;          //!< end of the coordination [s]
+    Outcome outcome = NEGOTIATING; //!< state or outcome
+    Reason reason = NONE;          //!< why it ended
+    uint32_t requests = 0;         //!< Request messages sent
+    uint32_t responses = 0;        //!< Response messages sent
+    uint32_t confirmations = 0;    //!< Confirmation messages sent
+
+    /// \return true once ended
+    bool IsEnded() const
+    {
+        return outcome >= SUCCESSFUL;
+    }
+
+    /// \param o outcome \return its name
+    static const char* OutcomeName(Outcome o)
+    {
+        switch (o)
+        {
+        case NEGOTIATING:
+            return "negotiating";
+        case EXECUTING:
+            return "executing";
+        case SUCCESSFUL:
+            return "successful";
+        case UNSUCCESSFUL_NEGOTIATION:
+            return "unsuccessful-negotiation";
+        case UNSUCCESSFUL_EXECUTION:
+            return "unsuccessful-execution";
+        }
+        return "unknown";
+    }
+
+    /// \param r reason \return its name
+    static const char* ReasonName(Reason r)
+    {
+        switch (r)
+        {
+        case NONE:
+            return "none";
+        case LANE_CHANGED:
+            return "lane-changed";
+        case TIMEOUT:
+            return "timeout";
+        case NOT_BENEFICIAL:
+            return "not-beneficial";
+        case CHANGED_LANES_ELSEWHERE:
+            return "changed-lanes-elsewhere";
+        case RV_BUSY:
+            return "rv-busy";
+        case NO_RESPONSE:
+            return "no-response";
+        }
+        return "unknown";
+    }
+};
+
+} // namespace ns3
+
+#endif /* INTENT_SHARING_COORDINATION_RECORD_H */

@@ -1,0 +1,80 @@
+/*
+ * SPDX-License-Identifier: GPL-2.0-only
+ */
+
+#ifndef INTENT_SHARING_INTENT_PREDICTOR_H
+#define INTENT_SHARING_INTENT_PREDICTOR_H
+
+#include "traffic-state.h"
+#include "traffic-stepper.h"
+#include "trajectory-predictor.h"
+
+#include <vector>
+
+namespace ns3
+{
+
+/**
+ * \brief Intent sharing ("intent"): every vehicle's planned trajectory, computed by running the
+ * traffic's own driving model (TrafficStepper, the very code that moves the vehicles) on a
+ * window of the world.
+ *
+ * The window holds the ego, the nearest vehicles behind it in each lane of its direction (two
+ * per lane by default) and every vehicle ahead up to dPred; the first vehicle beyond dPred in
+ * each lane is kept at constant speed (frozen), as the study extrapolates the window's edge.
+ * The copy keeps the world's road, clock, lane-change phases, imposed profiles and directed
+ * lane changes, so that without influence from outside the window the forecast is the
+ * traffic's future. Allocation-free after the first calls.
+ */
+class IntentPredictor : public TrajectoryPredictor
+{
+  public:
+    /**
+     * \param stepper the traffic's stepper (its settings are copied)
+     * \param dPred window length ahead of the ego [m]
+     * \param behind vehicles kept behind the ego in each lane
+     */
+    IntentPredictor(const TrafficStepper& stepper, double dPred = 500.0, uint32_t behind = 2);
+
+    const char* GetName() const override
+    {
+        return "intent";
+    }
+
+    void Predict(const TrafficState& world,
+                 uint32_t ego,
+                 double horizon,
+                 PredictedScene& scene) override;
+
+    /// \param dPred window length ahead of the ego [m]
+    void SetDPred(double dPred)
+    {
+        m_dPred = dPred;
+    }
+
+    /// \return the window length [m]
+    double GetDPred() const
+    {
+        return m_dPred;
+    }
+
+    /// \return the number of vehicles in the last window
+    uint32_t GetLastWindowSize() const
+    {
+        return m_window.GetN();
+    }
+
+  private:
+    TrafficStepper m_stepper;        //!< same model, own scratch space
+    double m_dPred;                  //!< window ahead [m]
+    uint32_t m_behind;               //!< vehicles behind per lane
+    TrafficState m_window;           //!< the forecast world
+    std::vector<uint32_t> m_indices; //!< window members (world indices)
+    std::vector<uint8_t> m_edge;     //!< 1 for frozen edge vehicles (by position in m_indices)
+    std::vector<double> m_unwrap;    //!< per window vehicle: offset added to unwrap positions
+    std::vector<double> m_lastS;     //!< per window vehicle: last recorded position
+};
+
+} // namespace ns3
+
+#endif /* INTENT_SHARING_INTENT_PREDICTOR_H */

@@ -1,0 +1,57 @@
+/*
+ * SPDX-License-Identifier: GPL-2.0-only
+ */
+
+#include "predicted-scene.h"
+
+namespace ns3
+{
+
+void
+PredictedScene::Reset(const RoadGeometry& road,
+                      uint32_t ego,
+                      double t0,
+                      double dt,
+                      const char* source)
+{
+    m_road = road;
+    m_ego = ego;
+    m_t0 = t0;
+    m_dt = dt;
+    m_source = source;
+    m_n = 0;
+}
+
+Trajectory&
+PredictedScene::Add(uint32_t id, uint32_t type, double desiredSpeed, double length)
+{
+    if (m_n == m_trajectories.size())
+    {
+        m_trajectories.emplace_back();
+        m_ids.push_back(0);
+        m_types.push_back(0);
+        m_v0.push_back(0.0);
+    }
+    m_ids[m_n] = id;
+    m_types[m_n] = type;
+    m_v0[m_n] = desiredSpeed;
+    Trajectory& t = m_trajectories[m_n];
+    t.Reset(id, length, m_t0, m_dt);
+    ++m_n;
+    return t;
+}
+
+uint32_t
+PredictedScene::Find(uint32_t id) const
+{
+    for (uint32_t k = 0; k < m_n; ++k)
+    {
+        if (m_ids[k] == id)
+        {
+            return k;
+        }
+    }
+    return 0xffffffffu;
+}
+
+} // namespace ns3

@@ -1,0 +1,66 @@
+/*
+ * SPDX-License-Identifier: GPL-2.0-only
+ */
+
+#ifndef INTENT_SHARING_TRAJECTORY_PREDICTOR_H
+#define INTENT_SHARING_TRAJECTORY_PREDICTOR_H
+
+#include "predicted-scene.h"
+#include "traffic-state.h"
+
+namespace ns3
+{
+
+/**
+ * \brief Where an ego's beliefs about its neighbours come from.
+ *
+ * A predictor fills a PredictedScene for an ego from what it may know: the constant-speed and
+ * constant-acceleration baselines read the current kinematic state of the nearest vehicles (as
+ * sensors would), the intent predictor runs the traffic's own driving model, and an
+ * over-the-air predictor reads the Intent messages its ego received. It never changes the
+ * world. The trigger only sees the scene, so it does not care which predictor filled it.
+ */
+class TrajectoryPredictor
+{
+  public:
+    virtual ~TrajectoryPredictor() = default;
+
+    /// \return the predictor's name (baseline, baseline-ca, intent, ...)
+    virtual const char* GetName() const = 0;
+
+    /**
+     * \brief Fills the scene for one ego.
+     * \param world the traffic state now
+     * \param ego the ego's index in world
+     * \param horizon how far ahead [s]
+     * \param scene the output
+     */
+    virtual void Predict(const TrafficState& world,
+                         uint32_t ego,
+                         double horizon,
+                         PredictedScene& scene) = 0;
+
+    /**
+     * \brief Observes the world after each traffic step (for predictors with a memory).
+     * \param world the traffic state
+     */
+    virtual void Observe(const TrafficState& world)
+    {
+    }
+
+    /**
+     * \brief The neighbours a sensor-based predictor knows: leader and follower in the ego's
+     * lane and in the adjacent lanes, plus the follower of each adjacent-lane follower (the
+     * vehicle a decelerating RV would affect).
+     * \param world the traffic state
+     * \param ego the ego's index
+     * \param out indices (cleared first), the ego first
+     */
+    static void NearestNeighbours(const TrafficState& world,
+                                  uint32_t ego,
+                                  std::vector<uint32_t>& out);
+};
+
+} // namespace ns3
+
+#endif /* INTENT_SHARING_TRAJECTORY_PREDICTOR_H */
