@@ -115,7 +115,8 @@ CoordinationManager::OnResponse(uint32_t id, bool accepted)
             continue;
         }
         TrafficState& world = *m_world;
-        if (!accepted)
+        // Whatever the transport says, an RV never takes part in two coordinations at once.
+        if (!accepted || IsBusy(r.rv))
         {
             End(world,
                 k,

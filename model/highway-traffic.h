@@ -213,6 +213,7 @@ class HighwayTraffic : public Object
     Time m_origin;                                   //!< simulator time of state time 0
     uint32_t m_obstacleId;                           //!< obstacle identifier or NONE
     uint64_t m_laneChanges;                          //!< lane changes since the last reset
+    MobilModel::Benefit m_directedBenefit;           //!< benefit of directed lane changes
     std::vector<Ptr<HighwayMobilityModel>> m_models; //!< mobility models by identifier
     Ptr<UniformRandomVariable> m_uniform;            //!< population randomness
 

@@ -165,6 +165,15 @@ LaneChangeTrigger::Snapshot(const PredictedScene& scene,
             }
         }
     }
+    // Obstacles the predictor knows of decide mandatory merges and blocked lanes.
+    for (uint32_t j = 0; j < scene.GetN(); ++j)
+    {
+        if (types[scene.GetType(j)].IsObstacle() &&
+            std::find(m_sceneOf.begin(), m_sceneOf.end(), j) == m_sceneOf.end())
+        {
+            add(j);
+        }
+    }
     m_snapshot.SortLanes();
     return 0;
 }

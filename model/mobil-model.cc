@@ -36,9 +36,8 @@ MobilModel::Evaluate(const TrafficState& st,
     uint32_t newFollower = st.FollowerAt(glNew, si, i);
     e.newLeader = newLeader;
     e.newFollower = newFollower;
-    // Never into a lane blocked just ahead by an obstacle.
-    if (newLeader != TrafficState::NONE && st.GetParams(newLeader).IsObstacle() &&
-        st.Gap(i, newLeader) < mandatory)
+    // Never into a lane blocked ahead by an obstacle.
+    if (st.ObstacleAhead(glNew, si) < mandatory)
     {
         return e;
     }
@@ -47,8 +46,7 @@ MobilModel::Evaluate(const TrafficState& st,
     // A merge out of a lane blocked just ahead by an obstacle is mandatory: it accepts
     // harder braking (otherwise a vehicle stopped behind the obstacle may wait for ever).
     uint32_t leader = st.Leader(i);
-    bool blocked = leader != TrafficState::NONE && st.GetParams(leader).IsObstacle() &&
-                   st.Gap(i, leader) < mandatory;
+    const bool blocked = st.ObstacleAhead(glCur, si) < mandatory;
     double bSafe = blocked
                        ? std::max(p.safeDeceleration, stepper.GetConfig().mandatorySafeDeceleration)
                        : p.safeDeceleration;

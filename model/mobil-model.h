@@ -38,6 +38,8 @@ class MobilModel
     {
         bool allowed = false;               //!< the lane exists and the vehicle may use it
         bool safe = false;                  //!< MOBIL safety criterion and positive gaps
+        bool frontSafe = false;             //!< the new leader and the changer are safe
+        bool rearSafe = false;              //!< the new follower is safe
         double ownGain = 0.0;               //!< ~a_c - a_c [m/s^2]
         double incentive = 0.0;             //!< MOBIL incentive minus its threshold (> 0: change)
         double newOwnAcc = 0.0;             //!< ~a_c [m/s^2]

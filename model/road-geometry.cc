@@ -40,12 +40,25 @@ RoadGeometry::Wrap(double s) const
     {
         return s;
     }
+    // Values within one period of the road (nearly all calls) need no fmod.
+    if (s >= 0.0 && s < m_length)
+    {
+        return s;
+    }
+    if (s < 0.0 && s >= -m_length)
+    {
+        double w = s + m_length;
+        return w >= m_length ? 0.0 : w; // a value just below zero can round to L itself
+    }
+    if (s >= m_length && s < 2.0 * m_length)
+    {
+        return s - m_length;
+    }
     double w = std::fmod(s, m_length);
     if (w < 0.0)
     {
         w += m_length;
     }
-    // fmod of a value just below zero can round to L itself.
     return w >= m_length ? 0.0 : w;
 }
 

@@ -36,6 +36,7 @@ TrafficState::Reset(const RoadGeometry& road)
     m_frozen.clear();
     m_directed.clear();
     m_profile.clear();
+    m_obstacles.clear();
     if (m_order.size() < road.GetTotalLanes())
     {
         m_order.resize(road.GetTotalLanes());
@@ -84,6 +85,10 @@ TrafficState::Add(const VehicleInit& init)
     m_directed.push_back(-1);
     m_profile.emplace_back();
     m_order[m_lane[i]].push_back(i);
+    if (p.IsObstacle())
+    {
+        m_obstacles.push_back(i);
+    }
     return i;
 }
 
@@ -152,6 +157,10 @@ TrafficState::CopyWindow(const TrafficState& src,
         m_directed.push_back(src.m_directed[j]);
         m_profile.push_back(src.m_profile[j]);
         m_order[m_lane[i]].push_back(i);
+        if (m_types[m_type[i]].IsObstacle())
+        {
+            m_obstacles.push_back(i);
+        }
     }
     SortLanes();
 }
@@ -251,6 +260,29 @@ TrafficState::FollowerAt(uint32_t globalLane, double s, uint32_t exclude) const
         }
     }
     return NONE;
+}
+
+double
+TrafficState::ObstacleAhead(uint32_t globalLane, double s) const
+{
+    double best = INFINITY;
+    for (uint32_t o : m_obstacles)
+    {
+        if (m_lane[o] != globalLane)
+        {
+            continue;
+        }
+        double d = m_road.Ahead(s, m_s[o]);
+        if (d > 0.0 || !m_road.IsPeriodic())
+        {
+            double gap = d - m_len[o];
+            if (d > 0.0 && gap < best)
+            {
+                best = gap;
+            }
+        }
+    }
+    return best;
 }
 
 void

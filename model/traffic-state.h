@@ -299,6 +299,13 @@ class TrafficState
     }
 
     /**
+     * \param globalLane lane
+     * \param s position
+     * \return the gap from s to the nearest obstacle ahead in that lane [m], or +inf
+     */
+    double ObstacleAhead(uint32_t globalLane, double s) const;
+
+    /**
      * \brief Moves a vehicle to another lane of its direction, keeping the lane lists sorted.
      * \param i index
      * \param lane target lane within the direction
@@ -337,6 +344,7 @@ class TrafficState
     std::vector<int32_t> m_directed;            //!< directed target lane or -1
     std::vector<AccelerationProfile> m_profile; //!< imposed profiles
     std::vector<std::vector<uint32_t>> m_order; //!< per lane, vehicles sorted by s
+    std::vector<uint32_t> m_obstacles;          //!< indices of the obstacles
 };
 
 } // namespace ns3

@@ -66,6 +66,15 @@ struct World
         started.insert(started.end(), manager->GetStarted().begin(), manager->GetStarted().end());
     }
 
+    /// Steps until n coordinations started (at most maxSteps).
+    void RunUntilStarted(size_t n, int maxSteps = 100)
+    {
+        for (int k = 0; k < maxSteps && started.size() < n; ++k)
+        {
+            Step();
+        }
+    }
+
     /// Steps until n coordinations ended (at most maxSteps).
     void RunUntilEnded(size_t n, int maxSteps = 200)
     {
@@ -99,16 +108,24 @@ class CoordinationOutcomeTestCase : public TestCase
             uint32_t hv = w.Add(0, 1000.0, 30.0, 33.3);
             w.Add(0, 1040.0, 24.0, 24.0);
             uint32_t rv = w.Add(1, 990.0, 30.0, 33.3);
-            w.Step();
+            w.RunUntilStarted(1);
             NS_TEST_ASSERT_MSG_EQ(w.started.size(), 1u, "triggered");
-            const CoordinationRecord& s = w.started[0];
+            if (w.started.size() < 1)
+            {
+                return;
+            }
+            const CoordinationRecord s = w.started.at(0);
             NS_TEST_ASSERT_MSG_EQ(s.hv, hv, "HV");
             NS_TEST_ASSERT_MSG_EQ(s.rv, rv, "RV");
             NS_TEST_ASSERT_MSG_EQ(w.state.GetProfile(rv).active, true, "the RV yields");
             NS_TEST_ASSERT_MSG_EQ(w.state.GetDirectedLane(hv), 1, "the HV is directed");
             w.RunUntilEnded(1);
             NS_TEST_ASSERT_MSG_EQ(w.ended.size(), 1u, "ended");
-            const CoordinationRecord& r = w.ended[0];
+            if (w.ended.size() < 1)
+            {
+                return;
+            }
+            const CoordinationRecord r = w.ended.at(0);
             NS_TEST_ASSERT_MSG_EQ(r.outcome, CoordinationRecord::SUCCESSFUL, "successful");
             NS_TEST_ASSERT_MSG_EQ(r.reason, CoordinationRecord::LANE_CHANGED, "lane changed");
             NS_TEST_ASSERT_MSG_EQ(w.state.GetLane(hv), 1u, "the HV is in the target lane");
@@ -129,7 +146,11 @@ class CoordinationOutcomeTestCase : public TestCase
             w.state.SetFrozen(rv, true);
             w.RunUntilEnded(1);
             NS_TEST_ASSERT_MSG_EQ(w.ended.size(), 1u, "ended");
-            const CoordinationRecord& r = w.ended[0];
+            if (w.ended.size() < 1)
+            {
+                return;
+            }
+            const CoordinationRecord r = w.ended.at(0);
             NS_TEST_ASSERT_MSG_EQ(r.outcome, CoordinationRecord::UNSUCCESSFUL_EXECUTION, "failed");
             NS_TEST_ASSERT_MSG_EQ(r.reason, CoordinationRecord::TIMEOUT, "timeout");
             NS_TEST_ASSERT_MSG_EQ_TOL(r.endTime, r.completionTime + 3.0, 0.1 + 1e-9, "at +3 s");
@@ -142,11 +163,20 @@ class CoordinationOutcomeTestCase : public TestCase
             uint32_t hv = w.Add(0, 1000.0, 30.0, 33.3);
             uint32_t slow = w.Add(0, 1040.0, 24.0, 24.0);
             w.Add(1, 990.0, 30.0, 33.3);
-            w.Step();
+            w.RunUntilStarted(1);
             NS_TEST_ASSERT_MSG_EQ(w.started.size(), 1u, "triggered");
+            if (w.started.size() < 1)
+            {
+                return;
+            }
             w.state.MoveToLane(slow, 2);
             w.RunUntilEnded(1);
-            const CoordinationRecord& r = w.ended.at(0);
+            NS_TEST_ASSERT_MSG_EQ(w.ended.size(), 1u, "ended");
+            if (w.ended.size() < 1)
+            {
+                return;
+            }
+            const CoordinationRecord r = w.ended.at(0);
             NS_TEST_ASSERT_MSG_EQ(r.outcome, CoordinationRecord::UNSUCCESSFUL_EXECUTION, "failed");
             NS_TEST_ASSERT_MSG_EQ(r.reason, CoordinationRecord::NOT_BENEFICIAL, "not beneficial");
             NS_TEST_ASSERT_MSG_GT(r.endTime,
@@ -160,10 +190,28 @@ class CoordinationOutcomeTestCase : public TestCase
             uint32_t hv = w.Add(1, 1000.0, 30.0, 33.3);
             w.Add(1, 1040.0, 24.0, 24.0);
             w.Add(2, 990.0, 30.0, 33.3);
-            w.Step();
+            w.Add(0, 1002.0, 30.0, 30.0); // keeps the HV from moving right by itself
+            w.RunUntilStarted(1);
             NS_TEST_ASSERT_MSG_EQ(w.started.size(), 1u, "triggered");
+            if (w.started.size() < 1)
+            {
+                return;
+            }
             w.state.MoveToLane(hv, 0);
-            w.Step();
+            // The logic sees the change at its next call (before plain MOBIL could undo it).
+            w.manager->AfterStep(w.state, w.stepper);
+            w.ended.insert(w.ended.end(),
+                           w.manager->GetEnded().begin(),
+                           w.manager->GetEnded().end());
+            NS_TEST_ASSERT_MSG_EQ(w.ended.size(),
+                                  1u,
+                                  "ended (HV " << w.started[0].hv << " from lane "
+                                               << w.started[0].fromLane << " at "
+                                               << w.started[0].triggerTime << ")");
+            if (w.ended.empty())
+            {
+                return;
+            }
             const CoordinationRecord& r = w.ended.at(0);
             NS_TEST_ASSERT_MSG_EQ(r.reason,
                                   CoordinationRecord::CHANGED_LANES_ELSEWHERE,
@@ -193,17 +241,36 @@ class CoordinationExclusionTestCase : public TestCase
             w.Add(0, 1000.0, 30.0, 33.3);
             w.Add(0, 1040.0, 24.0, 24.0);
             uint32_t rv = w.Add(1, 990.0, 30.0, 33.3);
+            // A frozen RV keeps its speed: B's situation stays the same once A has the RV.
+            w.state.SetFrozen(rv, true);
             w.Add(2, 1000.0, 30.0, 33.3);
-            w.Add(2, 1040.0, 15.0, 15.0);
-            w.Step();
-            NS_TEST_ASSERT_MSG_EQ(w.started.size(), 2u, "both triggered");
-            NS_TEST_ASSERT_MSG_EQ(w.started[1].rv, rv, "the same RV");
-            NS_TEST_ASSERT_MSG_EQ(w.ended.size(), 1u, "the second one ended at once");
-            NS_TEST_ASSERT_MSG_EQ(w.ended[0].outcome,
-                                  CoordinationRecord::UNSUCCESSFUL_NEGOTIATION,
-                                  "negotiation failed");
-            NS_TEST_ASSERT_MSG_EQ(w.ended[0].reason, CoordinationRecord::RV_BUSY, "RV busy");
-            NS_TEST_ASSERT_MSG_EQ(w.manager->GetActive().size(), 1u, "one active");
+            w.Add(2, 1065.0, 16.0, 16.0); // below vCrit: B may pass it on the right
+            uint32_t busy = 0;
+            for (int k = 0; k < 100; ++k)
+            {
+                w.Step();
+                std::set<uint32_t> rvs;
+                for (const CoordinationRecord& a : w.manager->GetActive())
+                {
+                    if (a.outcome == CoordinationRecord::EXECUTING)
+                    {
+                        NS_TEST_ASSERT_MSG_EQ(rvs.count(a.rv), 0u, "an RV in two coordinations");
+                        rvs.insert(a.rv);
+                    }
+                }
+            }
+            for (const CoordinationRecord& r : w.ended)
+            {
+                if (r.reason == CoordinationRecord::RV_BUSY)
+                {
+                    ++busy;
+                    NS_TEST_ASSERT_MSG_EQ(r.rv, rv, "the shared RV");
+                    NS_TEST_ASSERT_MSG_EQ(r.outcome,
+                                          CoordinationRecord::UNSUCCESSFUL_NEGOTIATION,
+                                          "a negotiation failure");
+                }
+            }
+            NS_TEST_ASSERT_MSG_GT(busy, 0u, "the second HV was refused");
         }
         // Two identical situations 300 m apart: only the first starts.
         {
@@ -214,8 +281,12 @@ class CoordinationExclusionTestCase : public TestCase
                 w.Add(0, x + 40.0, 24.0, 24.0);
                 w.Add(1, x - 10.0, 30.0, 33.3);
             }
-            w.Step();
+            w.RunUntilStarted(2, 30);
             NS_TEST_ASSERT_MSG_EQ(w.started.size(), 1u, "separation");
+            if (w.started.size() < 1)
+            {
+                return;
+            }
         }
     }
 };

@@ -10,6 +10,7 @@
 #include "ns3/intent-predictor.h"
 #include "ns3/rng-seed-manager.h"
 #include "ns3/test.h"
+#include "ns3/uinteger.h"
 
 #include <cmath>
 
@@ -60,7 +61,7 @@ class BaselinePredictorTestCase : public TestCase
 {
   public:
     BaselinePredictorTestCase()
-        : TestCase("baseline exact at constant speed, wrong by a t^2/2 when a leader brakes; "
+        : TestCase("baseline exact at constant speed, wrong by a t^2 over 2 when a leader brakes; "
                    "baseline-ca exact at constant acceleration")
     {
     }
@@ -69,16 +70,20 @@ class BaselinePredictorTestCase : public TestCase
     void DoRun() override
     {
         TrafficStepper stepper;
-        // Free road, everybody at its desired speed: nobody accelerates.
+        // Traffic at constant speed (frozen vehicles keep speed and lane).
         TrafficState st = MakeWorld(true);
         uint32_t ego = AddVehicle(st, 0, 1000.0, 25.0, 25.0);
-        uint32_t lead = AddVehicle(st, 0, 1400.0, 25.0, 25.0);
+        uint32_t lead = AddVehicle(st, 0, 1400.0, 22.0, 25.0);
         uint32_t left = AddVehicle(st, 1, 900.0, 30.0, 30.0);
         AddVehicle(st, 2, 3000.0, 20.0, 20.0); // not a neighbour: not predicted
+        for (uint32_t i = 0; i < st.GetN(); ++i)
+        {
+            st.SetFrozen(i, true);
+        }
         ConstantSpeedPredictor baseline;
         PredictedScene scene;
         baseline.Predict(st, ego, 5.0, scene);
-        NS_TEST_ASSERT_MSG_EQ(scene.GetN(), 3u, "ego, its leader and the left-lane follower");
+        NS_TEST_ASSERT_MSG_EQ(scene.GetN(), 3u, "ego, its leader and the left-lane vehicle");
         NS_TEST_ASSERT_MSG_EQ(std::string(scene.GetSource()), "baseline", "source named");
         TrafficState future = st;
         for (int k = 0; k < 50; ++k)
@@ -89,7 +94,10 @@ class BaselinePredictorTestCase : public TestCase
         {
             const Trajectory* tr = Find(scene, st.GetId(i));
             NS_TEST_ASSERT_MSG_NE(tr, nullptr, "predicted");
-            NS_TEST_ASSERT_MSG_EQ_TOL(tr->At(5.0).s, future.GetPosition(i), 1e-9, "exact");
+            NS_TEST_ASSERT_MSG_EQ_TOL(st.GetRoad().Signed(future.GetPosition(i), tr->At(5.0).s),
+                                      0.0,
+                                      1e-9,
+                                      "exact");
         }
 
         // The leader brakes at 2 m/s^2 for 3 s: the constant-speed forecast is 9 m ahead.

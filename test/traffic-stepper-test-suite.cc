@@ -25,7 +25,8 @@ class StepperSeamTestCase : public TestCase
   private:
     void DoRun() override
     {
-        RoadGeometry road(5000.0, 3, 3.5, 2, true, 3.0);
+        // One lane: no lane change may reorder the pair.
+        RoadGeometry road(5000.0, 1, 3.5, 2, true, 3.0);
         TrafficState st(road);
         st.SetTypes({VehicleParams()});
         TrafficState::VehicleInit a;

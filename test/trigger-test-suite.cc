@@ -150,7 +150,7 @@ class TriggerConditionsTestCase : public TestCase
         {
             TriggerScene sc;
             uint32_t ego = sc.Add(2, 1000.0, 30.0, 33.3);
-            sc.Add(2, 1040.0, 15.0, 15.0); // below vCrit: passing on the right is allowed
+            sc.Add(2, 1065.0, 16.0, 16.0); // below vCrit: passing on the right is allowed
             sc.Add(1, 990.0, 30.0, 33.3);
             NS_TEST_ASSERT_MSG_EQ(sc.Check(ego).reason, LaneChangeTrigger::NO_TARGET, "left only");
             LaneChangeTrigger::Config c;
