@@ -182,8 +182,7 @@ CoordinationManager::UpdateSessions(TrafficState& world, const TrafficStepper& s
         if (now + eps >= r.intendedTime)
         {
             MobilModel::Evaluation e = MobilModel::Evaluate(world, stepper, hv, r.targetLane);
-            if (!e.allowed ||
-                !e.IsBeneficial(m_trigger.GetConfig().benefit, world.GetParams(hv).changeThreshold))
+            if (!e.allowed || !e.IsBeneficial(m_trigger.GetConfig().benefit))
             {
                 End(world,
                     k,
@@ -244,7 +243,7 @@ CoordinationManager::PassesPrefilter(const TrafficState& world,
             continue;
         }
         double benefit =
-            tc.benefit == MobilModel::OWN_GAIN ? e.ownGain - p.changeThreshold : e.incentive;
+            tc.benefit == MobilModel::OWN_GAIN ? e.ownGain - e.ownThreshold : e.incentive;
         if (benefit > 0.0 && e.safe)
         {
             continue; // free now: no help needed

@@ -218,7 +218,7 @@ LaneChangeTrigger::EvaluateLane(const PredictedScene& scene,
         }
         uint32_t i = Snapshot(scene, types, k, targetLane, NOT_FOUND);
         MobilModel::Evaluation e = MobilModel::Evaluate(m_snapshot, stepper, i, targetLane);
-        if (!e.allowed || !e.IsBeneficial(m_config.benefit, p.changeThreshold))
+        if (!e.allowed || !e.IsBeneficial(m_config.benefit))
         {
             continue;
         }
@@ -254,7 +254,7 @@ LaneChangeTrigger::EvaluateLane(const PredictedScene& scene,
         }
         uint32_t i = Snapshot(scene, types, k, targetLane, rv);
         MobilModel::Evaluation e = MobilModel::Evaluate(m_snapshot, stepper, i, targetLane);
-        if (e.allowed && e.safe && e.IsBeneficial(m_config.benefit, p.changeThreshold))
+        if (e.allowed && e.safe && e.IsBeneficial(m_config.benefit))
         {
             kStar = k;
             break;

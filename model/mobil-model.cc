@@ -75,6 +75,8 @@ MobilModel::Evaluate(const TrafficState& st,
     e.ownGain = e.newOwnAcc - accNow;
     double politeness = blocked ? 0.0 : p.politeness;
     double delta;
+    e.ownThreshold =
+        lane > cur ? p.changeThreshold + p.keepRightBias : p.changeThreshold - p.keepRightBias;
     if (lane > cur)
     {
         delta = e.ownGain + politeness * (e.newFollowerAcc - aNewFollowerBefore) -

@@ -29,32 +29,32 @@ class MobilModel
     /// What "beneficial" means for a directed lane change or a trigger.
     enum Benefit : uint8_t
     {
-        OWN_GAIN = 0,       //!< the changer's own acceleration gain exceeds a_th
+        OWN_GAIN = 0,       //!< own gain exceeds a_th + a_bias (left) or a_th - a_bias (right)
         FULL_INCENTIVE = 1, //!< MOBIL's full incentive (politeness, keep-right bias) is met
     };
 
     /// The evaluation of one possible lane change.
     struct Evaluation
     {
-        bool allowed = false;               //!< the lane exists and the vehicle may use it
-        bool safe = false;                  //!< MOBIL safety criterion and positive gaps
-        bool frontSafe = false;             //!< the new leader and the changer are safe
-        bool rearSafe = false;              //!< the new follower is safe
-        double ownGain = 0.0;               //!< ~a_c - a_c [m/s^2]
-        double incentive = 0.0;             //!< MOBIL incentive minus its threshold (> 0: change)
-        double newOwnAcc = 0.0;             //!< ~a_c [m/s^2]
-        double newFollowerAcc = 0.0;        //!< ~a_n [m/s^2] (0 if no new follower)
-        uint32_t newLeader = 0xffffffffu;   //!< index of the new leader, or NONE
+        bool allowed = false;             //!< the lane exists and the vehicle may use it
+        bool safe = false;                //!< MOBIL safety criterion and positive gaps
+        bool frontSafe = false;           //!< the new leader and the changer are safe
+        bool rearSafe = false;            //!< the new follower is safe
+        double ownGain = 0.0;             //!< ~a_c - a_c [m/s^2]
+        double ownThreshold = 0.0;        //!< a_th + a_bias (leftward) or a_th - a_bias (rightward)
+        double incentive = 0.0;           //!< MOBIL incentive minus its threshold (> 0: change)
+        double newOwnAcc = 0.0;           //!< ~a_c [m/s^2]
+        double newFollowerAcc = 0.0;      //!< ~a_n [m/s^2] (0 if no new follower)
+        uint32_t newLeader = 0xffffffffu; //!< index of the new leader, or NONE
         uint32_t newFollower = 0xffffffffu; //!< index of the new follower, or NONE
 
         /**
          * \param benefit the definition of "beneficial"
-         * \param threshold a_th for OWN_GAIN [m/s^2]
          * \return true if the change is beneficial in that sense
          */
-        bool IsBeneficial(Benefit benefit, double threshold) const
+        bool IsBeneficial(Benefit benefit) const
         {
-            return benefit == OWN_GAIN ? ownGain > threshold : incentive > 0.0;
+            return benefit == OWN_GAIN ? ownGain > ownThreshold : incentive > 0.0;
         }
     };
 

@@ -283,7 +283,7 @@ TrafficStepper::ChangeLanes(TrafficState& st)
              directed + 1 == static_cast<int32_t>(lane)))
         {
             MobilModel::Evaluation e = MobilModel::Evaluate(st, *this, i, directed);
-            if (e.allowed && e.safe && e.IsBeneficial(m_config.directedBenefit, p.changeThreshold))
+            if (e.allowed && e.safe && e.IsBeneficial(m_config.directedBenefit))
             {
                 st.MoveToLane(i, directed);
                 m_changes.push_back({i, lane, static_cast<uint32_t>(directed), true});
