@@ -153,6 +153,12 @@ HighwayTraffic::GetTypeId()
                     DoubleValue(2.0),
                     MakeDoubleAccessor(&HighwayTraffic::m_mandatoryBias),
                     MakeDoubleChecker<double>(0.0))
+                .AddAttribute("MandatorySafeDeceleration",
+                              "b_safe accepted by a merge out of a lane blocked by an obstacle "
+                              "[m/s^2]",
+                              DoubleValue(8.0),
+                              MakeDoubleAccessor(&HighwayTraffic::m_mandatorySafe),
+                              MakeDoubleChecker<double>(0.1))
                 .AddAttribute("Density",
                               "Vehicles per km and lane at population",
                               DoubleValue(25.0),
@@ -287,6 +293,7 @@ HighwayTraffic::BuildConfig() const
     c.criticalSpeed = m_criticalSpeed;
     c.mandatoryDistance = m_mandatoryDistance;
     c.mandatoryBias = m_mandatoryBias;
+    c.mandatorySafeDeceleration = m_mandatorySafe;
     c.directedBenefit = m_directedBenefit;
     return c;
 }

@@ -229,6 +229,7 @@ class HighwayTraffic : public Object
     double m_criticalSpeed;     //!< vCrit [m/s]
     double m_mandatoryDistance; //!< obstacle look-ahead [m]
     double m_mandatoryBias;     //!< obstacle merge incentive [m/s^2]
+    double m_mandatorySafe;     //!< b_safe of mandatory merges [m/s^2]
     // Population (attributes).
     double m_density;             //!< vehicles per km per lane
     double m_truckShare;          //!< share of trucks

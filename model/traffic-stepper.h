@@ -35,7 +35,7 @@ class TrafficStepper
         double criticalSpeed = 60.0 / 3.6; //!< vCrit of the keep-right rule [m/s]
         double mandatoryDistance = 300.0;  //!< look-ahead at which an obstacle forces a merge [m]
         double mandatoryBias = 2.0;        //!< extra incentive to leave a blocked lane [m/s^2]
-        double mandatorySafeDeceleration = 6.0; //!< b_safe of a merge out of a blocked lane
+        double mandatorySafeDeceleration = 8.0; //!< b_safe of a merge out of a blocked lane
         MobilModel::Benefit directedBenefit = MobilModel::OWN_GAIN; //!< directed changes
     };
 
