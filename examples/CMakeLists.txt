@@ -19,3 +19,10 @@ build_lib_example(
   LIBRARIES_TO_LINK ${libintent-sharing}
                     ${libcore}
 )
+
+build_lib_example(
+  NAME prediction-error
+  SOURCE_FILES prediction-error.cc
+  LIBRARIES_TO_LINK ${libintent-sharing}
+                    ${libcore}
+)

@@ -13,6 +13,7 @@ cpp_examples = [
     ("highway-intent --duration=60 --warmup=30 --predictor=baseline-ca --scenario=obstacle", "True", "False"),
     ("traffic-benchmark --seconds=10", "True", "False"),
     ("prediction-benchmark --seconds=5 --warmup=5", "True", "False"),
+    ("prediction-error --warmup=10 --samples=2 --egoStride=50", "True", "False"),
 ]
 
 # A list of Python examples to run in order to ensure that they remain
