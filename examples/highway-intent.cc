@@ -269,8 +269,8 @@ main(int argc, char* argv[])
         }
         std::cout << "\n";
     }
-    std::cout << "trigger checks " << coordination->GetCounters().checks << ", predictions "
-              << coordination->GetCounters().predictions << ", triggers "
+    std::cout << "since the start: trigger checks " << coordination->GetCounters().checks
+              << ", predictions " << coordination->GetCounters().predictions << ", triggers "
               << coordination->GetCounters().triggers << std::endl;
     Simulator::Destroy();
     return 0;

@@ -8,7 +8,8 @@ namespace ns3
 {
 
 ConstantAccelerationPredictor::ConstantAccelerationPredictor(uint32_t samples, double period)
-    : m_samples(samples),
+    : ConstantSpeedPredictor(period),
+      m_samples(samples),
       m_period(period)
 {
 }

@@ -22,7 +22,8 @@ class ConstantAccelerationPredictor : public ConstantSpeedPredictor
   public:
     /**
      * \param samples speed samples used for the estimate
-     * \param period time between samples [s]
+     * \param period time between samples and between trajectory points [s] (the traffic's
+     * time step: one sample per step)
      */
     explicit ConstantAccelerationPredictor(uint32_t samples = 10, double period = 0.1);
 

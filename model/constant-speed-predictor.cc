@@ -15,7 +15,7 @@ ConstantSpeedPredictor::Predict(const TrafficState& world,
                                 double horizon,
                                 PredictedScene& scene)
 {
-    const double dt = 0.1;
+    const double dt = m_timeStep;
     const auto steps = static_cast<uint32_t>(std::lround(horizon / dt));
     scene.Reset(world.GetRoad(), world.GetId(ego), world.GetTime(), dt, GetName());
     NearestNeighbours(world, ego, m_neighbours);

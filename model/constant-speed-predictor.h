@@ -19,6 +19,12 @@ namespace ns3
 class ConstantSpeedPredictor : public TrajectoryPredictor
 {
   public:
+    /// \param timeStep time between trajectory points [s] (the traffic's time step)
+    explicit ConstantSpeedPredictor(double timeStep = 0.1)
+        : m_timeStep(timeStep)
+    {
+    }
+
     const char* GetName() const override
     {
         return "baseline";
@@ -42,6 +48,7 @@ class ConstantSpeedPredictor : public TrajectoryPredictor
     }
 
   private:
+    double m_timeStep;                  //!< time between points [s]
     std::vector<uint32_t> m_neighbours; //!< scratch
 };
 

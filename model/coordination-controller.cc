@@ -190,7 +190,7 @@ CoordinationController::Install(Ptr<HighwayTraffic> traffic)
     switch (m_predictor)
     {
     case BASELINE:
-        predictor = std::make_unique<ConstantSpeedPredictor>();
+        predictor = std::make_unique<ConstantSpeedPredictor>(dt);
         break;
     case BASELINE_CA:
         predictor = std::make_unique<ConstantAccelerationPredictor>(m_historySamples, dt);

@@ -11,7 +11,8 @@ namespace ns3
 {
 
 IntentPredictor::IntentPredictor(const TrafficStepper& stepper, double dPred, uint32_t behind)
-    : m_stepper(stepper.GetConfig()),
+    : m_source(&stepper),
+      m_stepper(stepper.GetConfig()),
       m_dPred(dPred),
       m_behind(behind)
 {
@@ -23,6 +24,8 @@ IntentPredictor::Predict(const TrafficState& world,
                          double horizon,
                          PredictedScene& scene)
 {
+    // Same settings as the traffic now (a controller may have changed them since).
+    m_stepper.SetConfig(m_source->GetConfig());
     const RoadGeometry& road = world.GetRoad();
     const uint32_t lanes = road.GetLanesPerDirection();
     const uint32_t dir = world.GetDirection(ego);

@@ -30,7 +30,8 @@ class IntentPredictor : public TrajectoryPredictor
 {
   public:
     /**
-     * \param stepper the traffic's stepper (its settings are copied)
+     * \param stepper the traffic's stepper: its settings are read at every prediction, so
+     * it must outlive the predictor
      * \param dPred window length ahead of the ego [m]
      * \param behind vehicles kept behind the ego in each lane
      */
@@ -65,6 +66,7 @@ class IntentPredictor : public TrajectoryPredictor
     }
 
   private:
+    const TrafficStepper* m_source;  //!< the traffic's stepper
     TrafficStepper m_stepper;        //!< same model, own scratch space
     double m_dPred;                  //!< window ahead [m]
     uint32_t m_behind;               //!< vehicles behind per lane

@@ -208,15 +208,22 @@ TrafficState::Follower(uint32_t i) const
     return (m_road.IsPeriodic() && lane.size() > 1) ? lane.back() : NONE;
 }
 
-uint32_t
-TrafficState::LeaderAt(uint32_t globalLane, double s, uint32_t exclude) const
+size_t
+TrafficState::FirstAhead(uint32_t globalLane, double s) const
 {
     const auto& lane = m_order[globalLane];
     auto it = std::upper_bound(lane.begin(), lane.end(), s, [this](double x, uint32_t j) {
         return x < m_s[j];
     });
+    return static_cast<size_t>(it - lane.begin());
+}
+
+uint32_t
+TrafficState::LeaderAt(uint32_t globalLane, double s, uint32_t exclude) const
+{
+    const auto& lane = m_order[globalLane];
     size_t n = lane.size();
-    size_t k = static_cast<size_t>(it - lane.begin());
+    size_t k = FirstAhead(globalLane, s);
     for (size_t tries = 0; tries < n; ++tries, ++k)
     {
         if (k == n)
@@ -239,11 +246,8 @@ uint32_t
 TrafficState::FollowerAt(uint32_t globalLane, double s, uint32_t exclude) const
 {
     const auto& lane = m_order[globalLane];
-    auto it = std::upper_bound(lane.begin(), lane.end(), s, [this](double x, uint32_t j) {
-        return x < m_s[j];
-    });
     size_t n = lane.size();
-    auto k = static_cast<long>(it - lane.begin()) - 1;
+    auto k = static_cast<long>(FirstAhead(globalLane, s)) - 1;
     for (size_t tries = 0; tries < n; ++tries, --k)
     {
         if (k < 0)
@@ -298,11 +302,7 @@ TrafficState::MoveToLane(uint32_t i, uint32_t lane)
     src.erase(src.begin() + m_rank[i]);
     Rerank(from);
     auto& dst = m_order[to];
-    double s = m_s[i];
-    auto it = std::upper_bound(dst.begin(), dst.end(), s, [this](double x, uint32_t j) {
-        return x < m_s[j];
-    });
-    dst.insert(it, i);
+    dst.insert(dst.begin() + FirstAhead(to, m_s[i]), i);
     m_lane[i] = to;
     Rerank(to);
     m_lastChange[i] = m_time;

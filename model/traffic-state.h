@@ -9,6 +9,7 @@
 #include "road-geometry.h"
 #include "vehicle-params.h"
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -317,6 +318,9 @@ class TrafficState
 
   private:
     friend class TrafficStepper;
+
+    /// \return the rank in the lane of the first vehicle strictly ahead of s (size if none)
+    size_t FirstAhead(uint32_t globalLane, double s) const;
 
     /// \brief Recomputes m_rank for one lane.
     void Rerank(uint32_t globalLane);

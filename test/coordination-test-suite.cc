@@ -50,7 +50,7 @@ struct World
         init.position = s;
         init.speed = v;
         init.desiredSpeed = v0;
-        // Out of phase with the checks: no plain MOBIL decision during the short tests.
+        // MOBIL decisions at steps 5, 15, ...: out of phase with the first steps of a test.
         init.lanePhase = 5;
         uint32_t i = state.Add(init);
         state.SortLanes();
