@@ -6,6 +6,7 @@
 # the module linked in as contrib/intent-sharing, configure and build with every core and ccache.
 #
 # Usage: utils/bootstrap.sh [default|optimized]     (profile; default: "default")
+#        utils/bootstrap.sh patch-stubs NS3_TREE    (only the stub-header change, see below)
 #
 # Environment:
 #   INTENT_SHARING_NS3_SOURCE  an ns-3.37 tarball (ns-allinone-3.37.tar.bz2 or Debian's
@@ -27,6 +28,7 @@ MODULE_ENTRIES="CMakeLists.txt model helper examples test doc"
 
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 PROFILE=${1:-default}
+[ "$PROFILE" = patch-stubs ] && PROFILE=default # utils/bootstrap.sh patch-stubs TREE (below)
 case "$PROFILE" in
 default | optimized) ;;
 *)
@@ -125,6 +127,20 @@ fetch_source() {
     echo "$CACHE/$NS3_TARBALL"
 }
 
+# ns-3 puts stub headers into build/include/ns3 that #include the real header by its absolute
+# path. Those paths end up in every preprocessed file, so ccache could not serve a second clone
+# (another path) from the first one's cache. One line of ns-3's CMake is changed to write the
+# include relative to the stub instead; the build is otherwise ns-3's own.
+patch_stub_headers() {
+    local f="$1/build-support/macros-and-definitions.cmake"
+    grep -q 'RELATIVE_HEADER_PATH' "$f" && return 0
+    grep -q '"#include \\"${ABSOLUTE_HEADER_PATH}\\"\\n"' "$f" ||
+        die "unexpected ns-3 build-support (stub headers): $f"
+    sed -i -e 's|^\( *\)file(WRITE ${outputdir}/${header_name}$|\1file(RELATIVE_PATH RELATIVE_HEADER_PATH ${outputdir} ${ABSOLUTE_HEADER_PATH})\n\1file(WRITE ${outputdir}/${header_name}|' \
+        -e 's|"#include \\"${ABSOLUTE_HEADER_PATH}\\"\\n"|"#include \\"${RELATIVE_HEADER_PATH}\\"\\n"|' "$f"
+    grep -q '"#include \\"${RELATIVE_HEADER_PATH}\\"\\n"' "$f" || die "could not patch $f"
+}
+
 unpack_tree() {
     [ -f "$TREE/.intent-sharing-unpacked" ] && return 0
     local src
@@ -141,6 +157,7 @@ unpack_tree() {
         tar -xjf "$src" -C "$TREE.tmp" --strip-components=2 "ns-allinone-$NS3_VERSION/ns-$NS3_VERSION"
     fi
     [ -d "$TREE.tmp/src/wave" ] || die "the unpacked source has no src/wave"
+    patch_stub_headers "$TREE.tmp"
     mv "$TREE.tmp" "$TREE"
     touch "$TREE/.intent-sharing-unpacked"
 }
@@ -202,6 +219,10 @@ build_tree() {
     cmake --build "$TREE/cmake-cache" -j "$JOBS" || die "build failed"
 }
 
+if [ "${1:-}" = patch-stubs ]; then
+    patch_stub_headers "${2:?usage: utils/bootstrap.sh patch-stubs NS3_TREE}"
+    exit 0
+fi
 install_packages
 unpack_tree
 link_module

@@ -16,6 +16,8 @@ TREE="$ROOT/build/contrib-check/ns-3.37"
 rm -rf "$ROOT/build/contrib-check"
 mkdir -p "$TREE"
 tar -xjf "$TARBALL" -C "$TREE" --strip-components=2 ns-allinone-3.37/ns-3.37
+# Relative stub headers, as in the managed tree, only so that ccache serves this build too.
+bash "$ROOT/utils/bootstrap.sh" patch-stubs "$TREE"
 mkdir -p "$TREE/contrib/intent-sharing"
 # The committed module, as a user's clone would have it.
 git -C "$ROOT" archive HEAD | tar -x -C "$TREE/contrib/intent-sharing"
