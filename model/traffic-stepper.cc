@@ -187,18 +187,22 @@ TrafficStepper::Step(TrafficState& st)
     Arr gapL(m_gapLeft.data(), n);
     Arr dvL(m_dvLeft.data(), n);
     Arr useL(m_useLeft.data(), n);
-    {
-        Eigen::ArrayXd r = v / v0;
-        Eigen::ArrayXd free = a * (1.0 - (r * r) * (r * r));
-        Eigen::ArrayXd twoSqrtAb = 2.0 * (a * b).sqrt();
-        Eigen::ArrayXd sstar = s0 + (v * T + v * dv / twoSqrtAb).max(0.0);
-        Eigen::ArrayXd q = sstar / gap.max(1e-3);
-        Eigen::ArrayXd accOwn = free - a * q * q;
-        Eigen::ArrayXd sstarL = s0 + (v * T + v * dvL / twoSqrtAb).max(0.0);
-        Eigen::ArrayXd qL = sstarL / gapL.max(1e-3);
-        Eigen::ArrayXd accLeft = (free - a * qL * qL).max(-b);
-        acc = (useL > 0.5).select(accOwn.min(accLeft), accOwn);
-    }
+    m_free.resize(n);
+    m_root.resize(n);
+    Arr freeAcc(m_free.data(), n);
+    Arr twoSqrtAb(m_root.data(), n);
+    // Expressions evaluated straight into the arrays: no temporary, no allocation.
+    freeAcc = a * (1.0 - (v / v0).square().square());
+    twoSqrtAb = 2.0 * (a * b).sqrt();
+    acc = freeAcc - a * ((s0 + (v * T + v * dv / twoSqrtAb).max(0.0)) / gap.max(1e-3)).square();
+    acc =
+        (useL > 0.5)
+            .select(
+                acc.min(
+                    (freeAcc -
+                     a * ((s0 + (v * T + v * dvL / twoSqrtAb).max(0.0)) / gapL.max(1e-3)).square())
+                        .max(-b)),
+                acc);
 
     // 3. What overrides the driver: obstacles, frozen edge vehicles, non-standard exponents,
     // imposed profiles (which never brake less than the car-following model asks).
@@ -230,10 +234,11 @@ TrafficStepper::Step(TrafficState& st)
 
     // 4. Ballistic update with non-negative speed (Treiber & Kanagaraj 2015).
     {
-        Eigen::ArrayXd vNew = v + acc * dt;
-        Eigen::ArrayXd stopDist = -(v * v) / (2.0 * acc.min(-1e-12));
-        Eigen::ArrayXd ds = (vNew < 0.0).select(stopDist, v * dt + 0.5 * acc * (dt * dt));
-        s += ds;
+        m_vNew.resize(n);
+        Arr vNew(m_vNew.data(), n);
+        vNew = v + acc * dt;
+        s +=
+            (vNew < 0.0).select(-(v * v) / (2.0 * acc.min(-1e-12)), v * dt + 0.5 * acc * (dt * dt));
         v = vNew.max(0.0);
     }
     if (periodic)

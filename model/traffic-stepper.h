@@ -138,6 +138,9 @@ class TrafficStepper
     std::vector<double> m_gapLeft;     //!< scratch: gap to the left-lane leader
     std::vector<double> m_dvLeft;      //!< scratch: approach rate to the left-lane leader
     std::vector<double> m_useLeft;     //!< scratch: 1 where the keep-right rule applies
+    std::vector<double> m_free;        //!< scratch: free-road acceleration
+    std::vector<double> m_root;        //!< scratch: 2 sqrt(a b)
+    std::vector<double> m_vNew;        //!< scratch: speed after the step
 };
 
 } // namespace ns3
