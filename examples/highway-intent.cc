@@ -154,14 +154,9 @@ main(int argc, char* argv[])
     helper.SetTrafficAttribute("TruckShare", DoubleValue(p.truckShare));
     helper.SetTrafficAttribute("Obstacle", BooleanValue(p.scenario == "obstacle"));
     helper.SetTrafficAttribute("ObstaclePosition", DoubleValue(p.length / 2));
-    Ptr<HighwayTraffic> traffic;
-    try
+    Ptr<HighwayTraffic> traffic = helper.CreateOrReport("highway-intent");
+    if (!traffic)
     {
-        traffic = helper.Create();
-    }
-    catch (const std::invalid_argument& e)
-    {
-        std::cerr << "highway-intent: " << e.what() << std::endl;
         return 1;
     }
     NodeContainer vehicles = helper.Install(traffic);

@@ -50,14 +50,9 @@ main(int argc, char* argv[])
 
     HighwayTrafficHelper helper;
     helper.SetTrafficAttribute("Density", DoubleValue(density));
-    Ptr<HighwayTraffic> traffic;
-    try
+    Ptr<HighwayTraffic> traffic = helper.CreateOrReport("prediction-benchmark", 0);
+    if (!traffic)
     {
-        traffic = helper.Create(0);
-    }
-    catch (const std::invalid_argument& e)
-    {
-        std::cerr << "prediction-benchmark: " << e.what() << std::endl;
         return 1;
     }
 

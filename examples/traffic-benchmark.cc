@@ -40,14 +40,9 @@ main(int argc, char* argv[])
     HighwayTrafficHelper helper;
     helper.SetTrafficAttribute("Density", DoubleValue(density));
     helper.SetTrafficAttribute("Obstacle", BooleanValue(obstacle));
-    Ptr<HighwayTraffic> traffic;
-    try
+    Ptr<HighwayTraffic> traffic = helper.CreateOrReport("traffic-benchmark");
+    if (!traffic)
     {
-        traffic = helper.Create();
-    }
-    catch (const std::invalid_argument& e)
-    {
-        std::cerr << "traffic-benchmark: " << e.what() << std::endl;
         return 1;
     }
     TrafficState state = traffic->GetState();

@@ -8,6 +8,9 @@
 #include "ns3/highway-mobility-model.h"
 #include "ns3/log.h"
 
+#include <iostream>
+#include <stdexcept>
+
 namespace ns3
 {
 
@@ -39,6 +42,20 @@ HighwayTrafficHelper::Create(int64_t stream) const
     traffic->AssignStreams(stream);
     traffic->Populate();
     return traffic;
+}
+
+Ptr<HighwayTraffic>
+HighwayTrafficHelper::CreateOrReport(const std::string& program, int64_t stream) const
+{
+    try
+    {
+        return stream < 0 ? Create() : Create(stream);
+    }
+    catch (const std::invalid_argument& e)
+    {
+        std::cerr << program << ": " << e.what() << std::endl;
+        return nullptr;
+    }
 }
 
 NodeContainer

@@ -53,6 +53,15 @@ class HighwayTrafficHelper
     Ptr<HighwayTraffic> Create(int64_t stream) const;
 
     /**
+     * \brief For programs: as Create(), but impossible values are reported on stderr as
+     * "<program>: <what is wrong>" and a null pointer is returned (exit non-zero then).
+     * \param program the program's name
+     * \param stream a fixed random stream for the population, or -1 for the automatic one
+     * \return the traffic, or nullptr
+     */
+    Ptr<HighwayTraffic> CreateOrReport(const std::string& program, int64_t stream = -1) const;
+
+    /**
      * \brief Creates one node per vehicle (identifier i on node i of the container) with a
      * HighwayMobilityModel aggregated.
      * \param traffic the traffic

@@ -15,6 +15,7 @@
 #include "ns3/uinteger.h"
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -311,10 +312,15 @@ HighwayTraffic::Populate()
     m_laneChanges = 0;
     m_stepper.ResetCrossings();
 
+    auto num = [](double x) {
+        std::ostringstream o;
+        o << x;
+        return o.str();
+    };
     if (!(m_density > 0.0))
     {
-        throw std::invalid_argument("density must be > 0 vehicles/km/lane (got " +
-                                    std::to_string(m_density) + ")");
+        throw std::invalid_argument("density must be > 0 vehicles/km/lane (got " + num(m_density) +
+                                    ")");
     }
     const double spacing = 1000.0 / m_density;
     const double needed =
@@ -322,11 +328,11 @@ HighwayTraffic::Populate()
                  m_truckShare > 0.0 ? types[1].length + types[1].minimumGap : 0.0);
     if (spacing < needed)
     {
-        throw std::invalid_argument("density " + std::to_string(m_density) +
-                                    " vehicles/km/lane does not fit: " + std::to_string(spacing) +
-                                    " m per vehicle, at least " + std::to_string(needed) +
+        throw std::invalid_argument("density " + num(m_density) +
+                                    " vehicles/km/lane does not fit: " + num(spacing) +
+                                    " m per vehicle, at least " + num(needed) +
                                     " m needed (length plus minimum gap); the maximum is " +
-                                    std::to_string(1000.0 / needed));
+                                    num(std::floor(1000.0 / needed * 10.0) / 10.0));
     }
     const auto perLane = static_cast<uint32_t>(std::lround(m_density * m_length / 1000.0));
     if (perLane == 0)
