@@ -22,7 +22,7 @@ NS3_DEB_VERSION=3.37-2
 NS3_TARBALL=ns3_${NS3_VERSION}.orig.tar.bz2
 NS3_SHA256=dfa5ca1994ff3dbe1d4b23cef54e05e6079f5707a2ed6055f717bdd5b458c38d
 MODULES="wave;stats;intent-sharing"
-PACKAGES="g++ cmake ninja-build ccache libeigen3-dev libsqlite3-dev pkg-config python3"
+PACKAGES="g++ cmake ninja-build ccache libeigen3-dev libsqlite3-dev pkg-config python3 bzip2"
 # What the module links into ns-3's contrib/ (everything the module's CMake needs).
 MODULE_ENTRIES="CMakeLists.txt model helper examples test doc"
 
