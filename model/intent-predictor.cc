@@ -54,13 +54,8 @@ IntentPredictor::Predict(const TrafficState& world,
         }
         if (first != TrafficState::NONE)
         {
-            // Rank of `first` in its lane: lists are sorted, so walk with wrap-around.
-            size_t r = std::lower_bound(
-                           list.begin(),
-                           list.end(),
-                           world.GetPosition(first),
-                           [&world](uint32_t j, double s) { return world.GetPosition(j) < s; }) -
-                       list.begin();
+            // Walk the sorted lane from `first`, wrapping around on a periodic road.
+            const size_t r = world.GetRank(first);
             for (size_t c = 0; c < n; ++c)
             {
                 uint32_t j = list[(r + c) % n];

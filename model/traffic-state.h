@@ -267,6 +267,12 @@ class TrafficState
         return m_order[globalLane];
     }
 
+    /// \param i index \return its position in GetLaneVehicles() of its lane
+    uint32_t GetRank(uint32_t i) const
+    {
+        return m_rank[i];
+    }
+
     /// \param i index \return its own-lane leader, or NONE
     uint32_t Leader(uint32_t i) const;
 
