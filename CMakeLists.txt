@@ -26,6 +26,7 @@ set(intent_sharing_sources
     model/lane-change-trigger.cc
     model/coordination-manager.cc
     model/coordination-controller.cc
+    model/mscm-message.cc
     helper/highway-traffic-helper.cc
 )
 
@@ -51,6 +52,8 @@ set(intent_sharing_headers
     model/coordination-transport.h
     model/coordination-manager.h
     model/coordination-controller.h
+    model/mscm-message.h
+    model/mscm-statistics.h
     helper/highway-traffic-helper.h
 )
 

@@ -1,0 +1,75 @@
+/*
+ * SPDX-License-Identifier: GPL-2.0-only
+ */
+
+#ifndef INTENT_SHARING_MSCM_STATISTICS_H
+#define INTENT_SHARING_MSCM_STATISTICS_H
+
+#include "mscm-message.h"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace ns3
+{
+
+/**
+ * \brief Message counters of a run (all vehicles together), for the summary and the
+ * `messages` table: filled on the ideal channel and on 802.11p alike.
+ */
+struct MscmStatistics
+{
+    /// Counters of one message type.
+    struct PerType
+    {
+        uint64_t sent = 0;          //!< messages sent
+        uint64_t received = 0;      //!< messages received and decoded (any receiver)
+        uint64_t bytesSent = 0;     //!< bytes of the MSCM payloads sent
+        uint64_t bytesReceived = 0; //!< bytes of the MSCM payloads received
+    };
+
+    /// Why a received message was not acted upon.
+    enum Ignored : uint8_t
+    {
+        NOT_FOR_US = 0,       //!< addressed to other vehicles
+        UNKNOWN_MANEUVER = 1, //!< a maneuver id this vehicle takes no part in
+        STALE = 2,            //!< older than the acceptance age
+        OUT_OF_ORDER = 3,     //!< older than a message already received from the sender
+        WRONG_SENDER = 4,     //!< e.g. a Response from a vehicle that was not asked
+        IGNORED_COUNT = 5,    //!< number of reasons
+    };
+
+    std::array<PerType, MscmMessage::TYPE_COUNT> types{}; //!< indexed by MscmMessage::Type
+    uint64_t malformed = 0;                               //!< packets that failed to decode
+    std::array<uint64_t, IGNORED_COUNT> ignored{};        //!< indexed by Ignored
+
+    double distanceBin = 100.0;             //!< width of the Intent delivery bins [m]
+    std::vector<uint64_t> intentsInRange;   //!< per bin: (Intent, vehicle in the bin) pairs
+    std::vector<uint64_t> intentsDelivered; //!< per bin: of those, Intents decoded there
+
+    /// \param r a reason \return its name
+    static const char* IgnoredName(Ignored r)
+    {
+        switch (r)
+        {
+        case NOT_FOR_US:
+            return "not-for-us";
+        case UNKNOWN_MANEUVER:
+            return "unknown-maneuver";
+        case STALE:
+            return "stale";
+        case OUT_OF_ORDER:
+            return "out-of-order";
+        case WRONG_SENDER:
+            return "wrong-sender";
+        case IGNORED_COUNT:
+            break;
+        }
+        return "unknown";
+    }
+};
+
+} // namespace ns3
+
+#endif /* INTENT_SHARING_MSCM_STATISTICS_H */
