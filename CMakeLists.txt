@@ -24,10 +24,14 @@ set(intent_sharing_sources
     model/constant-acceleration-predictor.cc
     model/intent-predictor.cc
     model/lane-change-trigger.cc
-    model/coordination-manager.cc
+    model/trigger-check.cc
+    model/mscm-agent.cc
     model/coordination-controller.cc
     model/mscm-message.cc
+    model/mscm-application.cc
+    model/ideal-mscm-channel.cc
     helper/highway-traffic-helper.cc
+    helper/mscm-helper.cc
 )
 
 set(intent_sharing_headers
@@ -49,12 +53,15 @@ set(intent_sharing_headers
     model/intent-predictor.h
     model/lane-change-trigger.h
     model/coordination-record.h
-    model/coordination-transport.h
-    model/coordination-manager.h
+    model/trigger-check.h
+    model/mscm-agent.h
     model/coordination-controller.h
     model/mscm-message.h
     model/mscm-statistics.h
+    model/mscm-application.h
+    model/ideal-mscm-channel.h
     helper/highway-traffic-helper.h
+    helper/mscm-helper.h
 )
 
 set(intent_sharing_test_sources
@@ -67,6 +74,7 @@ set(intent_sharing_test_sources
     test/predictor-test-suite.cc
     test/trigger-test-suite.cc
     test/coordination-test-suite.cc
+    test/mscm-agent-test-suite.cc
 )
 
 build_lib(
@@ -74,6 +82,8 @@ build_lib(
   SOURCE_FILES ${intent_sharing_sources}
   HEADER_FILES ${intent_sharing_headers}
   LIBRARIES_TO_LINK ${libwave}
+                    ${libwifi}
+                    ${libnetwork}
                     ${libstats}
                     ${libmobility}
                     ${libcore}

@@ -18,6 +18,7 @@
 #include "ns3/core-module.h"
 #include "ns3/highway-traffic-helper.h"
 #include "ns3/intent-sharing-module.h"
+#include "ns3/mscm-helper.h"
 
 #include <algorithm>
 #include <iomanip>
@@ -46,6 +47,8 @@ struct Parameters
     double dPred = 500.0;                  //!< intent window ahead [m]
     std::string benefit = "own-gain";      //!< own-gain | full-incentive
     std::string directions = "overtaking"; //!< overtaking | both
+    std::string channel = "ideal";         //!< ideal | wave
+    std::string pcap;                      //!< pcap prefix (802.11p), empty: none
 
     /// \return an empty string if valid, else what is wrong
     std::string Validate() const
@@ -77,7 +80,8 @@ struct Parameters
         CoordinationController::Predictor pr;
         if (!CoordinationController::ParsePredictor(predictor, pr))
         {
-            return "unknown --predictor=" + predictor + " (use baseline, baseline-ca or intent)";
+            return "unknown --predictor=" + predictor +
+                   " (use baseline, baseline-ca, intent or intent-v2x)";
         }
         if (!(dPred > 0.0))
         {
@@ -90,6 +94,14 @@ struct Parameters
         if (directions != "overtaking" && directions != "both")
         {
             return "unknown --directions=" + directions + " (use overtaking or both)";
+        }
+        if (channel != "ideal" && channel != "wave")
+        {
+            return "unknown --channel=" + channel + " (use ideal or wave)";
+        }
+        if (!pcap.empty() && channel != "wave")
+        {
+            return "--pcap needs --channel=wave";
         }
         return "";
     }
@@ -139,6 +151,8 @@ main(int argc, char* argv[])
     cmd.AddValue("dPred", "intent predictor window ahead of the ego [m]", p.dPred);
     cmd.AddValue("benefit", "own-gain or full-incentive", p.benefit);
     cmd.AddValue("directions", "overtaking or both", p.directions);
+    cmd.AddValue("channel", "ideal or wave (IEEE 802.11p)", p.channel);
+    cmd.AddValue("pcap", "802.11p: write pcap files with this prefix", p.pcap);
     cmd.Parse(argc, argv);
 
     std::string error = p.Validate();
@@ -167,6 +181,13 @@ main(int argc, char* argv[])
     coordination->SetAttribute("Benefit", StringValue(p.benefit));
     coordination->SetAttribute("Directions", StringValue(p.directions));
     coordination->Install(traffic);
+    MscmHelper mscm;
+    mscm.SetChannel(p.channel);
+    if (!p.pcap.empty())
+    {
+        mscm.EnablePcap(p.pcap);
+    }
+    mscm.AssignStreams(mscm.Install(coordination, vehicles), 1000);
 
     const RoadGeometry& road = traffic->GetRoad();
     LaneStats stats;

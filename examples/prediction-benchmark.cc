@@ -14,10 +14,10 @@
 
 #include "ns3/constant-acceleration-predictor.h"
 #include "ns3/constant-speed-predictor.h"
-#include "ns3/coordination-manager.h"
 #include "ns3/core-module.h"
 #include "ns3/highway-traffic-helper.h"
 #include "ns3/intent-predictor.h"
+#include "ns3/trigger-check.h"
 
 #include <chrono>
 #include <iomanip>
@@ -87,17 +87,33 @@ main(int argc, char* argv[])
             std::cerr << "prediction-benchmark: unknown predictor " << name << std::endl;
             return 1;
         }
-        CoordinationManager::Config mc;
+        TriggerCheck::Config mc;
         mc.prefilter = prefilter;
-        CoordinationManager manager(std::move(predictor), LaneChangeTrigger::Config(), mc);
+        TriggerCheck check(LaneChangeTrigger::Config(), mc);
+        // Every vehicle checks on its own knowledge every 100 ms (no coordination starts here:
+        // this measures the cost of the checks alone).
+        auto checkAll = [&]() {
+            predictor->Observe(state);
+            if (!check.IsDue(state, stepper))
+            {
+                return;
+            }
+            for (uint32_t i = 0; i < state.GetN(); ++i)
+            {
+                if (TriggerCheck::IsEligible(state, i))
+                {
+                    check.Check(state, stepper, i, *predictor);
+                }
+            }
+        };
         const auto warmSteps = static_cast<uint64_t>(warmup / stepper.GetConfig().timeStep);
         const auto steps = static_cast<uint64_t>(seconds / stepper.GetConfig().timeStep);
         for (uint64_t k = 0; k < warmSteps; ++k)
         {
             stepper.Step(state);
-            manager.AfterStep(state, stepper);
+            checkAll();
         }
-        const CoordinationManager::Counters before = manager.GetCounters();
+        const TriggerCheck::Counters before = check.GetCounters();
         double tTraffic = 0.0;
         double tChecks = 0.0;
         for (uint64_t k = 0; k < steps; ++k)
@@ -105,12 +121,12 @@ main(int argc, char* argv[])
             auto t0 = std::chrono::steady_clock::now();
             stepper.Step(state);
             auto t1 = std::chrono::steady_clock::now();
-            manager.AfterStep(state, stepper);
+            checkAll();
             auto t2 = std::chrono::steady_clock::now();
             tTraffic += std::chrono::duration<double>(t1 - t0).count();
             tChecks += std::chrono::duration<double>(t2 - t1).count();
         }
-        const CoordinationManager::Counters& c = manager.GetCounters();
+        const TriggerCheck::Counters& c = check.GetCounters();
         std::cout << std::left << std::setw(13) << name << std::right << std::fixed
                   << std::setprecision(4) << std::setw(16) << tChecks / seconds << std::setw(16)
                   << tTraffic / seconds << std::setw(13) << c.predictions - before.predictions

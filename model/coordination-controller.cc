@@ -7,6 +7,11 @@
 #include "constant-acceleration-predictor.h"
 #include "constant-speed-predictor.h"
 #include "intent-predictor.h"
+#include "intent-store.h"
+#include "intent-v2x-predictor.h"
+#include "mscm-application.h"
+#include "mscm-codec.h"
+#include "received-intent.h"
 
 #include "ns3/abort.h"
 #include "ns3/boolean.h"
@@ -14,6 +19,9 @@
 #include "ns3/enum.h"
 #include "ns3/log.h"
 #include "ns3/uinteger.h"
+
+#include <algorithm>
+#include <cmath>
 
 namespace ns3
 {
@@ -30,19 +38,25 @@ CoordinationController::GetTypeId()
             .SetParent<Object>()
             .SetGroupName("IntentSharing")
             .AddConstructor<CoordinationController>()
-            .AddAttribute(
-                "Predictor",
-                "Where the trajectories the trigger uses come from",
-                EnumValue(BASELINE),
-                MakeEnumAccessor(&CoordinationController::m_predictor),
-                MakeEnumChecker(BASELINE, "baseline", BASELINE_CA, "baseline-ca", INTENT, "intent"))
+            .AddAttribute("Predictor",
+                          "Where the trajectories the trigger uses come from",
+                          EnumValue(BASELINE),
+                          MakeEnumAccessor(&CoordinationController::m_predictor),
+                          MakeEnumChecker(BASELINE,
+                                          "baseline",
+                                          BASELINE_CA,
+                                          "baseline-ca",
+                                          INTENT,
+                                          "intent",
+                                          INTENT_V2X,
+                                          "intent-v2x"))
             .AddAttribute("DPred",
-                          "Intent predictor: window length ahead of the ego [m]",
+                          "intent and intent-v2x: window length ahead of the ego [m]",
                           DoubleValue(500.0),
                           MakeDoubleAccessor(&CoordinationController::m_dPred),
                           MakeDoubleChecker<double>(0.0))
             .AddAttribute("WindowBehind",
-                          "Intent predictor: vehicles kept behind the ego in each lane",
+                          "intent and intent-v2x: vehicles kept behind the ego in each lane",
                           UintegerValue(2),
                           MakeUintegerAccessor(&CoordinationController::m_behind),
                           MakeUintegerChecker<uint32_t>())
@@ -52,6 +66,12 @@ CoordinationController::GetTypeId()
                           UintegerValue(10),
                           MakeUintegerAccessor(&CoordinationController::m_historySamples),
                           MakeUintegerChecker<uint32_t>(2))
+            .AddAttribute("MaxIntentAge",
+                          "intent-v2x: an Intent older than this is not used (the vehicle is "
+                          "then predicted as by the baseline)",
+                          TimeValue(MilliSeconds(1500)),
+                          MakeTimeAccessor(&CoordinationController::m_maxIntentAge),
+                          MakeTimeChecker(Seconds(0)))
             .AddAttribute("CheckInterval",
                           "Time between two trigger checks of a vehicle",
                           TimeValue(MilliSeconds(100)),
@@ -101,16 +121,13 @@ CoordinationController::GetTypeId()
                           DoubleValue(500.0),
                           MakeDoubleAccessor(&CoordinationController::m_separation),
                           MakeDoubleChecker<double>(0.0))
-            .AddAttribute("TimeoutMargin",
-                          "Execution timeout after the estimated completion time",
-                          TimeValue(Seconds(3.0)),
-                          MakeTimeAccessor(&CoordinationController::m_timeoutMargin),
-                          MakeTimeChecker(Seconds(0)))
-            .AddAttribute("NegotiationTimeout",
-                          "No Response within this time: unsuccessful negotiation",
-                          TimeValue(Seconds(1.0)),
-                          MakeTimeAccessor(&CoordinationController::m_negotiationTimeout),
-                          MakeTimeChecker(Seconds(0)))
+            .AddAttribute("SeparationMode",
+                          "What a vehicle knows of other coordinations for the separation "
+                          "rule: oracle (every active one, the simulator's view) or heard "
+                          "(those whose messages it received)",
+                          EnumValue(ORACLE),
+                          MakeEnumAccessor(&CoordinationController::m_separationMode),
+                          MakeEnumChecker(ORACLE, "oracle", HEARD, "heard"))
             .AddAttribute("Prefilter",
                           "Skip, before predicting, vehicles that cannot trigger",
                           BooleanValue(true),
@@ -127,6 +144,16 @@ CoordinationController::GetTypeId()
                           DoubleValue(0.3),
                           MakeDoubleAccessor(&CoordinationController::m_prefilterMargin),
                           MakeDoubleChecker<double>(0.0))
+            .AddAttribute("DeliveryBinWidth",
+                          "Intent delivery ratio by distance: width of a distance bin [m]",
+                          DoubleValue(100.0),
+                          MakeDoubleAccessor(&CoordinationController::m_distanceBin),
+                          MakeDoubleChecker<double>(1.0))
+            .AddAttribute("DeliveryBins",
+                          "Intent delivery ratio by distance: number of bins (0: not counted)",
+                          UintegerValue(10),
+                          MakeUintegerAccessor(&CoordinationController::m_distanceBins),
+                          MakeUintegerChecker<uint32_t>(0, 1000))
             .AddTraceSource("CoordinationStarted",
                             "The trigger fired: a coordination starts negotiating",
                             MakeTraceSourceAccessor(&CoordinationController::m_startedTrace),
@@ -152,7 +179,14 @@ void
 CoordinationController::DoDispose()
 {
     m_traffic = nullptr;
-    m_manager.reset();
+    m_apps.clear();
+    m_predictorObj.reset();
+    m_planner.reset();
+    m_check.reset();
+    for (auto& c : m_cache)
+    {
+        c.second = Decoded();
+    }
     Object::DoDispose();
 }
 
@@ -171,6 +205,10 @@ CoordinationController::ParsePredictor(const std::string& name, Predictor& predi
     {
         predictor = INTENT;
     }
+    else if (name == "intent-v2x")
+    {
+        predictor = INTENT_V2X;
+    }
     else
     {
         return false;
@@ -178,85 +216,327 @@ CoordinationController::ParsePredictor(const std::string& name, Predictor& predi
     return true;
 }
 
+namespace
+{
+
+/// \return the trigger settings of the controller's attributes
+LaneChangeTrigger::Config
+TriggerConfig(MobilModel::Benefit benefit,
+              bool overtakingOnly,
+              double window,
+              double rvDeceleration,
+              double rvDecelerationDuration,
+              double laneChangeDuration)
+{
+    LaneChangeTrigger::Config tc;
+    tc.benefit = benefit;
+    tc.overtakingOnly = overtakingOnly;
+    tc.window = window;
+    tc.rvDeceleration = rvDeceleration;
+    tc.rvDecelerationDuration = rvDecelerationDuration;
+    tc.laneChangeDuration = laneChangeDuration;
+    return tc;
+}
+
+} // namespace
+
+std::string
+CoordinationController::CheckConfiguration() const
+{
+    TriggerCheck::Config mc;
+    mc.checkInterval = m_checkInterval.GetSeconds();
+    mc.horizon = m_horizon.GetSeconds();
+    return TriggerCheck::Validate(TriggerConfig(m_benefit,
+                                                m_directions == OVERTAKING,
+                                                m_window.GetSeconds(),
+                                                m_rvDeceleration,
+                                                m_rvDecelerationDuration.GetSeconds(),
+                                                m_laneChangeDuration.GetSeconds()),
+                                  mc);
+}
+
 void
 CoordinationController::Install(Ptr<HighwayTraffic> traffic)
 {
     NS_LOG_FUNCTION(this << traffic);
-    NS_ABORT_MSG_IF(m_manager, "CoordinationController::Install called twice");
+    NS_ABORT_MSG_IF(m_check, "CoordinationController::Install called twice");
+    const std::string error = CheckConfiguration();
+    NS_ABORT_MSG_IF(!error.empty(), "CoordinationController: " << error);
     m_traffic = traffic;
     traffic->SetDirectedBenefit(m_benefit);
     const double dt = traffic->GetTimeStep().GetSeconds();
-    std::unique_ptr<TrajectoryPredictor> predictor;
+    IntentV2xPredictor::Config vc;
+    vc.dPred = m_dPred;
+    vc.behind = m_behind;
+    vc.maxIntentAge = m_maxIntentAge.GetSeconds();
+    m_planner = std::make_unique<IntentV2xPredictor>(traffic->GetStepper(), vc);
     switch (m_predictor)
     {
     case BASELINE:
-        predictor = std::make_unique<ConstantSpeedPredictor>(dt);
+        m_predictorObj = std::make_unique<ConstantSpeedPredictor>(dt);
         break;
     case BASELINE_CA:
-        predictor = std::make_unique<ConstantAccelerationPredictor>(m_historySamples, dt);
+        m_predictorObj = std::make_unique<ConstantAccelerationPredictor>(m_historySamples, dt);
         break;
     case INTENT:
-        predictor = std::make_unique<IntentPredictor>(traffic->GetStepper(), m_dPred, m_behind);
+        m_predictorObj =
+            std::make_unique<IntentPredictor>(traffic->GetStepper(), m_dPred, m_behind);
         break;
+    case INTENT_V2X:
+        break; // the planner is the predictor
     }
-    LaneChangeTrigger::Config tc;
-    tc.benefit = m_benefit;
-    tc.overtakingOnly = m_directions == OVERTAKING;
-    tc.window = m_window.GetSeconds();
-    tc.rvDeceleration = m_rvDeceleration;
-    tc.rvDecelerationDuration = m_rvDecelerationDuration.GetSeconds();
-    tc.laneChangeDuration = m_laneChangeDuration.GetSeconds();
-    CoordinationManager::Config mc;
+    TriggerCheck::Config mc;
     mc.checkInterval = m_checkInterval.GetSeconds();
     mc.horizon = m_horizon.GetSeconds();
-    mc.separation = m_separation;
-    mc.timeoutMargin = m_timeoutMargin.GetSeconds();
-    mc.negotiationTimeout = m_negotiationTimeout.GetSeconds();
     mc.prefilter = m_prefilter;
     mc.prefilterRange = m_prefilterRange;
     mc.prefilterMargin = m_prefilterMargin;
-    m_manager = std::make_unique<CoordinationManager>(std::move(predictor), tc, mc);
+    m_check = std::make_unique<TriggerCheck>(TriggerConfig(m_benefit,
+                                                           m_directions == OVERTAKING,
+                                                           m_window.GetSeconds(),
+                                                           m_rvDeceleration,
+                                                           m_rvDecelerationDuration.GetSeconds(),
+                                                           m_laneChangeDuration.GetSeconds()),
+                                             mc);
+    m_stats = MscmStatistics();
+    m_stats.distanceBin = m_distanceBin;
+    m_stats.intentsInRange.assign(m_distanceBins, 0);
+    m_stats.intentsDelivered.assign(m_distanceBins, 0);
+    m_apps.assign(traffic->GetNVehicles(), nullptr);
     traffic->TraceConnectWithoutContext("Step",
                                         MakeCallback(&CoordinationController::OnStep, this));
 }
 
 void
+CoordinationController::AddApplication(uint32_t id, Ptr<MscmApplication> app)
+{
+    NS_ABORT_MSG_IF(!m_check, "CoordinationController::AddApplication before Install");
+    NS_ABORT_MSG_IF(id >= m_apps.size(), "CoordinationController: no vehicle " << id);
+    m_apps[id] = app;
+}
+
+TrajectoryPredictor&
+CoordinationController::GetPredictorFor(const IntentStore& store)
+{
+    if (m_predictor == INTENT_V2X)
+    {
+        m_planner->SetStore(&store);
+        return *m_planner;
+    }
+    return *m_predictorObj;
+}
+
+void
 CoordinationController::OnStep(Ptr<const HighwayTraffic> traffic)
 {
-    m_manager->AfterStep(m_traffic->GetControlState(), m_traffic->GetStepper());
-    for (const CoordinationRecord& r : m_manager->GetStarted())
+    const TrafficState& world = m_traffic->GetState();
+    if (m_predictorObj)
     {
-        NS_LOG_INFO("t=" << r.triggerTime << " coordination " << r.id << " HV " << r.hv << " RV "
-                         << r.rv << " lane " << r.fromLane << " -> " << r.targetLane << " intended "
-                         << r.intendedTime);
-        m_startedTrace(r);
+        m_predictorObj->Observe(world);
     }
-    for (const CoordinationRecord& r : m_manager->GetEnded())
+    // Every vehicle in identifier order: timers and execution checks first (so that every
+    // coordination that ended at this step has ended before anyone checks the separation),
+    // then the trigger checks, then the Intents.
+    for (const Ptr<MscmApplication>& app : m_apps)
     {
-        NS_LOG_INFO("t=" << r.endTime << " coordination " << r.id << " "
-                         << CoordinationRecord::OutcomeName(r.outcome) << " ("
-                         << CoordinationRecord::ReasonName(r.reason) << ")");
-        m_records.push_back(r);
-        m_endedTrace(r);
+        if (app)
+        {
+            app->Tick();
+        }
+    }
+    if (m_check->IsDue(world, m_traffic->GetStepper()))
+    {
+        for (const Ptr<MscmApplication>& app : m_apps)
+        {
+            if (app)
+            {
+                app->CheckTrigger();
+            }
+        }
+    }
+    for (const Ptr<MscmApplication>& app : m_apps)
+    {
+        if (app)
+        {
+            app->TrackIntent();
+        }
     }
 }
 
-const std::vector<CoordinationRecord>&
+bool
+CoordinationController::OracleActiveNear(uint32_t i) const
+{
+    const TrafficState& world = m_traffic->GetState();
+    const RoadGeometry& road = world.GetRoad();
+    const double xi = road.X(world.GetDirection(i), world.GetPosition(i));
+    for (uint32_t hvId : m_activeHosts)
+    {
+        uint32_t hv = world.IndexOf(hvId);
+        double x = road.X(world.GetDirection(hv), world.GetPosition(hv));
+        if (std::abs(road.Signed(xi, x)) < m_separation)
+        {
+            return true;
+        }
+    }
+    return false;
+}
+
+void
+CoordinationController::NotifyStarted(const CoordinationRecord& r)
+{
+    NS_LOG_INFO("t=" << r.triggerTime << " coordination " << r.id << " HV " << r.hv << " RV "
+                     << r.rv << " lane " << r.fromLane << " -> " << r.targetLane << " intended "
+                     << r.intendedTime);
+    m_activeHosts.push_back(r.hv);
+    m_activeRecords.push_back(r);
+    m_startedTrace(r);
+}
+
+void
+CoordinationController::NotifyEnded(const CoordinationRecord& r)
+{
+    NS_LOG_INFO("t=" << r.endTime << " coordination " << r.id << " "
+                     << CoordinationRecord::OutcomeName(r.outcome) << " ("
+                     << CoordinationRecord::ReasonName(r.reason) << ")");
+    for (size_t k = 0; k < m_activeRecords.size(); ++k)
+    {
+        if (m_activeRecords[k].id == r.id)
+        {
+            m_activeRecords.erase(m_activeRecords.begin() + k);
+            m_activeHosts.erase(m_activeHosts.begin() + k);
+            break;
+        }
+    }
+    m_records.push_back(r);
+    m_endedTrace(r);
+}
+
+std::vector<CoordinationRecord>
 CoordinationController::GetActive() const
 {
-    return m_manager->GetActive();
+    std::vector<CoordinationRecord> out;
+    for (const CoordinationRecord& r : m_activeRecords)
+    {
+        const Ptr<MscmApplication>& app = r.hv < m_apps.size() ? m_apps[r.hv] : nullptr;
+        out.push_back(app ? app->GetAgent().GetHostRecord() : r);
+    }
+    return out;
 }
 
-const CoordinationManager::Counters&
+const TriggerCheck::Counters&
 CoordinationController::GetCounters() const
 {
-    return m_manager->GetCounters();
+    static const TriggerCheck::Counters none;
+    return m_check ? m_check->GetCounters() : none;
 }
 
 std::string
 CoordinationController::GetPredictorName() const
 {
-    return m_manager ? m_manager->GetPredictor().GetName() : "";
+    if (m_predictor == INTENT_V2X)
+    {
+        return m_planner ? m_planner->GetName() : "";
+    }
+    return m_predictorObj ? m_predictorObj->GetName() : "";
+}
+
+const CoordinationController::Decoded&
+CoordinationController::Decode(Ptr<const Packet> packet)
+{
+    const uint64_t uid = packet->GetUid();
+    for (const auto& [key, d] : m_cache)
+    {
+        if (key == uid && d.bytes == packet->GetSize())
+        {
+            return d;
+        }
+    }
+    auto& slot = m_cache[m_cacheNext];
+    m_cacheNext = (m_cacheNext + 1) % m_cache.size();
+    slot.first = uid;
+    slot.second = Decoded();
+    slot.second.bytes = packet->GetSize();
+    m_buffer.resize(packet->GetSize());
+    packet->CopyData(m_buffer.data(), packet->GetSize());
+    auto m = std::make_shared<MscmMessage>();
+    if (!MscmCodec::Deserialize(m_buffer.data(), packet->GetSize(), *m))
+    {
+        return slot.second;
+    }
+    if (m->type == MscmMessage::INTENT)
+    {
+        // An Intent that decodes but describes no vehicle of this road is malformed too.
+        slot.second.intent =
+            ReceivedIntent::Create(*m, m_traffic->GetRoad(), m_traffic->GetState().GetTypes());
+        if (!slot.second.intent)
+        {
+            return slot.second;
+        }
+    }
+    slot.second.message = std::move(m);
+    return slot.second;
+}
+
+CoordinationController::Decoded
+CoordinationController::Share(const MscmMessage& m, uint32_t bytes) const
+{
+    Decoded d;
+    auto copy = std::make_shared<MscmMessage>(m);
+    if (m.type == MscmMessage::INTENT)
+    {
+        d.intent =
+            ReceivedIntent::Create(*copy, m_traffic->GetRoad(), m_traffic->GetState().GetTypes());
+    }
+    d.message = std::move(copy);
+    d.bytes = bytes;
+    return d;
+}
+
+double
+CoordinationController::Distance(uint32_t a, uint32_t b) const
+{
+    const TrafficState& w = m_traffic->GetState();
+    const RoadGeometry& road = w.GetRoad();
+    uint32_t i = w.IndexOf(a);
+    uint32_t j = w.IndexOf(b);
+    double dx = road.Signed(road.X(w.GetDirection(i), w.GetPosition(i)),
+                            road.X(w.GetDirection(j), w.GetPosition(j)));
+    double dy = road.Y(w.GetDirection(i), w.GetLane(i)) - road.Y(w.GetDirection(j), w.GetLane(j));
+    return std::sqrt(dx * dx + dy * dy);
+}
+
+void
+CoordinationController::CountIntentAudience(uint32_t sender)
+{
+    const uint32_t bins = m_stats.intentsInRange.size();
+    if (bins == 0)
+    {
+        return;
+    }
+    const TrafficState& w = m_traffic->GetState();
+    const RoadGeometry& road = w.GetRoad();
+    const uint32_t i = w.IndexOf(sender);
+    const double xi = road.X(w.GetDirection(i), w.GetPosition(i));
+    const double yi = road.Y(w.GetDirection(i), w.GetLane(i));
+    const double range = bins * m_stats.distanceBin;
+    for (uint32_t j = 0; j < w.GetN(); ++j)
+    {
+        if (j == i || j >= m_apps.size() || !m_apps[j])
+        {
+            continue;
+        }
+        double dx = road.Signed(xi, road.X(w.GetDirection(j), w.GetPosition(j)));
+        if (std::abs(dx) >= range)
+        {
+            continue;
+        }
+        double dy = yi - road.Y(w.GetDirection(j), w.GetLane(j));
+        auto bin = static_cast<uint32_t>(std::sqrt(dx * dx + dy * dy) / m_stats.distanceBin);
+        if (bin < bins)
+        {
+            ++m_stats.intentsInRange[bin];
+        }
+    }
 }
 
 } // namespace ns3

@@ -5,27 +5,43 @@
 #ifndef INTENT_SHARING_COORDINATION_CONTROLLER_H
 #define INTENT_SHARING_COORDINATION_CONTROLLER_H
 
-#include "coordination-manager.h"
 #include "coordination-record.h"
 #include "highway-traffic.h"
+#include "mscm-message.h"
+#include "mscm-statistics.h"
+#include "trajectory-predictor.h"
+#include "trigger-check.h"
 
 #include "ns3/nstime.h"
 #include "ns3/object.h"
+#include "ns3/packet.h"
 #include "ns3/traced-callback.h"
 
+#include <array>
 #include <memory>
 #include <vector>
 
 namespace ns3
 {
 
+class MscmApplication;
+class ReceivedIntent;
+class IntentStore;
+class IntentV2xPredictor;
+
 /**
  * \ingroup intent-sharing
- * \brief The lane-change coordinations of a highway, as an ns-3 object.
+ * \brief What the vehicles of a highway share in a run: the traffic's clock, the predictor
+ * and trigger code every vehicle runs on its own knowledge, the coordination records, the
+ * message counters, and the simulator-wide view that only named options read.
  *
- * Owns the CoordinationManager (predictor, trigger, sessions) with every setting an
- * attribute, runs it after each traffic step and reports coordinations through trace sources.
- * With the ideal transport (this issue's channel) Requests and Responses arrive at once.
+ * The coordinations themselves belong to the vehicles: each vehicle's MscmApplication runs
+ * its own J3186 state machines (MscmAgent) and decides from its own state, its sensors and the
+ * messages it received. After every traffic step the controller lets each vehicle, in
+ * identifier order, run its timers, then (every CheckInterval) its trigger check, then its
+ * Intent generation. The simulator-wide view is used only where an option asks for it: the
+ * `oracle` separation mode (the simulator knows every active coordination) and the `intent`
+ * predictor (the traffic's own future on a dPred window).
  */
 class CoordinationController : public Object
 {
@@ -35,7 +51,8 @@ class CoordinationController : public Object
     {
         BASELINE = 0,    //!< constant speed, nearest vehicles
         BASELINE_CA = 1, //!< constant estimated acceleration, nearest vehicles
-        INTENT = 2,      //!< the traffic's own model on a dPred window
+        INTENT = 2,      //!< the traffic's own model on a dPred window (simulator's view)
+        INTENT_V2X = 3,  //!< the Intents the ego received over the air
     };
 
     /// Which lane changes may trigger.
@@ -43,6 +60,13 @@ class CoordinationController : public Object
     {
         OVERTAKING = 0, //!< leftward only
         BOTH = 1,       //!< leftward and rightward
+    };
+
+    /// What a vehicle knows of other coordinations for the separation rule.
+    enum SeparationMode
+    {
+        ORACLE = 0, //!< every active coordination (the simulator's view)
+        HEARD = 1,  //!< only those it heard of over the air
     };
 
     /**
@@ -61,10 +85,24 @@ class CoordinationController : public Object
     typedef void (*RecordTracedCallback)(const CoordinationRecord& record);
 
     /**
-     * \brief Attaches to a traffic (call before the simulation starts).
+     * \return an empty string if the attributes are consistent, else a message naming the
+     * attribute and what it must be (programs report it before anything runs)
+     */
+    std::string CheckConfiguration() const;
+
+    /**
+     * \brief Attaches to a traffic (call before the simulation starts, before the vehicles'
+     * applications start). Aborts with a message if CheckConfiguration() fails.
      * \param traffic the traffic
      */
     void Install(Ptr<HighwayTraffic> traffic);
+
+    /**
+     * \brief Registers the application of vehicle `id` (MscmHelper does this).
+     * \param id vehicle identifier
+     * \param app its application
+     */
+    void AddApplication(uint32_t id, Ptr<MscmApplication> app);
 
     /// \return every coordination that ended so far, in order of their end
     const std::vector<CoordinationRecord>& GetRecords() const
@@ -72,27 +110,132 @@ class CoordinationController : public Object
         return m_records;
     }
 
-    /// \return the coordinations still active
-    const std::vector<CoordinationRecord>& GetActive() const;
+    /// \return the coordinations still active (HV side), in order of their start
+    std::vector<CoordinationRecord> GetActive() const;
 
     /// \return check counters
-    const CoordinationManager::Counters& GetCounters() const;
+    const TriggerCheck::Counters& GetCounters() const;
+
+    /// \return the message counters of all vehicles
+    const MscmStatistics& GetMessageStatistics() const
+    {
+        return m_stats;
+    }
 
     /// \return the predictor's name
     std::string GetPredictorName() const;
 
-    /// \return the manager (for tests and benchmarks)
-    CoordinationManager& GetManager()
-    {
-        return *m_manager;
-    }
-
     /**
-     * \param name baseline, baseline-ca or intent
+     * \param name baseline, baseline-ca, intent or intent-v2x
      * \param predictor output
      * \return true if the name is known
      */
     static bool ParsePredictor(const std::string& name, Predictor& predictor);
+
+    /// \return the traffic
+    Ptr<HighwayTraffic> GetTraffic() const
+    {
+        return m_traffic;
+    }
+
+    /// \return the separation mode
+    SeparationMode GetSeparationMode() const
+    {
+        return m_separationMode;
+    }
+
+    // What the vehicles' applications use.
+
+    /// \return the shared trigger check
+    TriggerCheck& GetTriggerCheck()
+    {
+        return *m_check;
+    }
+
+    /**
+     * \param store the ego's received Intents (for intent-v2x)
+     * \return the predictor the ego uses, set up with what the ego knows
+     */
+    TrajectoryPredictor& GetPredictorFor(const IntentStore& store);
+
+    /// \return the intent-v2x planner every vehicle computes its own planned trajectory with
+    IntentV2xPredictor& GetPlanner()
+    {
+        return *m_planner;
+    }
+
+    /**
+     * \param i vehicle index
+     * \return true if, in oracle mode, an active coordination's HV is within Separation
+     */
+    bool OracleActiveNear(uint32_t i) const;
+
+    /// \return intent-v2x: the age beyond which an Intent is not used [s]
+    double GetMaxIntentAge() const
+    {
+        return m_maxIntentAge.GetSeconds();
+    }
+
+    /// \return the separation distance [m]
+    double GetSeparation() const
+    {
+        return m_separation;
+    }
+
+    /// \return a new coordination (and J3186 maneuver) identifier
+    uint32_t NextCoordinationId()
+    {
+        return m_nextId++;
+    }
+
+    /// \param r a coordination that starts (its HV sent the first Request)
+    void NotifyStarted(const CoordinationRecord& r);
+
+    /// \param r a coordination that ended
+    void NotifyEnded(const CoordinationRecord& r);
+
+    /// \return the counters every application adds to
+    MscmStatistics& GetStatistics()
+    {
+        return m_stats;
+    }
+
+    /// A decoded transmission, shared by every vehicle that received it.
+    struct Decoded
+    {
+        std::shared_ptr<const MscmMessage> message;   //!< the message (null: malformed)
+        std::shared_ptr<const ReceivedIntent> intent; //!< for an Intent: its trajectory
+        uint32_t bytes = 0;                           //!< payload size
+    };
+
+    /**
+     * \brief Decodes a received packet once per transmission (copies of one broadcast share
+     * the packet's uid) and shares the result with every receiver.
+     * \param packet the received packet (the MSCM payload)
+     * \return the decoded message, or a null message if malformed
+     */
+    const Decoded& Decode(Ptr<const Packet> packet);
+
+    /**
+     * \brief Shares a message sent on the ideal channel the same way.
+     * \param m the message
+     * \param bytes its encoded size
+     * \return the shared form
+     */
+    Decoded Share(const MscmMessage& m, uint32_t bytes) const;
+
+    /**
+     * \brief Counts, for Intent delivery by distance, the vehicles around a sender.
+     * \param sender the sender's identifier
+     */
+    void CountIntentAudience(uint32_t sender);
+
+    /**
+     * \param sender sender identifier
+     * \param receiver receiver identifier
+     * \return the distance between them now (minimum image along the road) [m]
+     */
+    double Distance(uint32_t sender, uint32_t receiver) const;
 
   protected:
     void DoDispose() override;
@@ -101,28 +244,40 @@ class CoordinationController : public Object
     /// \brief After every traffic step.
     void OnStep(Ptr<const HighwayTraffic> traffic);
 
-    Ptr<HighwayTraffic> m_traffic;                  //!< the traffic
-    std::unique_ptr<CoordinationManager> m_manager; //!< the logic
-    std::vector<CoordinationRecord> m_records;      //!< ended coordinations
+    Ptr<HighwayTraffic> m_traffic;                        //!< the traffic
+    std::unique_ptr<TrajectoryPredictor> m_predictorObj;  //!< the predictor
+    std::unique_ptr<IntentV2xPredictor> m_planner;        //!< planned trajectories (and v2x)
+    std::unique_ptr<TriggerCheck> m_check;                //!< shared trigger check
+    std::vector<Ptr<MscmApplication>> m_apps;             //!< by vehicle identifier
+    std::vector<CoordinationRecord> m_records;            //!< ended coordinations
+    std::vector<uint32_t> m_activeHosts;                  //!< HVs of active coordinations
+    std::vector<CoordinationRecord> m_activeRecords;      //!< their records at the start
+    MscmStatistics m_stats;                               //!< message counters
+    uint32_t m_nextId = 0;                                //!< next coordination id
+    std::array<std::pair<uint64_t, Decoded>, 64> m_cache; //!< recent decodings by packet uid
+    size_t m_cacheNext = 0;                               //!< next cache slot
+    std::vector<uint8_t> m_buffer;                        //!< scratch packet bytes
 
-    Predictor m_predictor;         //!< predictor
-    double m_dPred;                //!< window ahead [m]
-    uint32_t m_behind;             //!< window vehicles behind per lane
-    uint32_t m_historySamples;     //!< speed samples of baseline-ca
-    Time m_checkInterval;          //!< check cadence
-    Time m_horizon;                //!< prediction horizon
-    Time m_window;                 //!< trigger look-ahead
-    MobilModel::Benefit m_benefit; //!< meaning of "beneficial"
-    Directions m_directions;       //!< triggering directions
-    double m_rvDeceleration;       //!< RV profile deceleration [m/s^2]
-    Time m_rvDecelerationDuration; //!< RV profile first phase
-    Time m_laneChangeDuration;     //!< completion estimate minus intended time
-    double m_separation;           //!< separation between coordinations [m]
-    Time m_timeoutMargin;          //!< execution timeout margin
-    Time m_negotiationTimeout;     //!< negotiation timeout
-    bool m_prefilter;              //!< cheap pre-filter
-    double m_prefilterRange;       //!< pre-filter range [m]
-    double m_prefilterMargin;      //!< pre-filter margin [m/s^2]
+    Predictor m_predictor;           //!< predictor
+    double m_dPred;                  //!< window ahead [m]
+    uint32_t m_behind;               //!< window vehicles behind per lane
+    uint32_t m_historySamples;       //!< speed samples of baseline-ca
+    Time m_maxIntentAge;             //!< intent-v2x: Intents older than this are ignored
+    Time m_checkInterval;            //!< check cadence
+    Time m_horizon;                  //!< prediction horizon
+    Time m_window;                   //!< trigger look-ahead
+    MobilModel::Benefit m_benefit;   //!< meaning of "beneficial"
+    Directions m_directions;         //!< triggering directions
+    double m_rvDeceleration;         //!< RV profile deceleration [m/s^2]
+    Time m_rvDecelerationDuration;   //!< RV profile first phase
+    Time m_laneChangeDuration;       //!< completion estimate minus intended time
+    double m_separation;             //!< separation between coordinations [m]
+    SeparationMode m_separationMode; //!< what the separation rule knows
+    bool m_prefilter;                //!< cheap pre-filter
+    double m_prefilterRange;         //!< pre-filter range [m]
+    double m_prefilterMargin;        //!< pre-filter margin [m/s^2]
+    double m_distanceBin;            //!< Intent delivery statistics: bin width [m]
+    uint32_t m_distanceBins;         //!< number of bins (0: no statistics)
 
     TracedCallback<const CoordinationRecord&> m_startedTrace; //!< coordination triggered
     TracedCallback<const CoordinationRecord&> m_endedTrace;   //!< coordination ended

@@ -49,12 +49,13 @@ struct CoordinationRecord
     double intendedTime = 0.0;     //!< intended lane-change time [s]
     double completionTime = 0.0;   //!< estimated maneuver completion [s]
     double timeoutTime = 0.0;      //!< execution timeout [s]
+    double agreedTime = NAN;       //!< the HV received the RV's acceptance [s] (NaN if never)
     double actualTime = NAN;       //!< actual lane-change time [s] (NaN if none)
     double endTime = NAN;          //!< end of the coordination [s]
     Outcome outcome = NEGOTIATING; //!< state or outcome
     Reason reason = NONE;          //!< why it ended
     uint32_t requests = 0;         //!< Request messages sent
-    uint32_t responses = 0;        //!< Response messages sent
+    uint32_t responses = 0;        //!< Response messages the HV received from its RV
     uint32_t confirmations = 0;    //!< Confirmation messages sent
 
     /// \return true once ended

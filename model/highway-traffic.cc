@@ -7,6 +7,7 @@
 #include "highway-mobility-model.h"
 #include "idm-model.h"
 
+#include "ns3/abort.h"
 #include "ns3/boolean.h"
 #include "ns3/double.h"
 #include "ns3/log.h"
@@ -454,6 +455,38 @@ HighwayTraffic::Populate()
     m_state.SortLanes();
     m_models.assign(m_state.GetN(), nullptr);
     NS_LOG_INFO("populated " << m_state.GetN() << " vehicles");
+}
+
+void
+HighwayTraffic::Place(const std::vector<TrafficState::VehicleInit>& vehicles)
+{
+    NS_LOG_FUNCTION(this << vehicles.size());
+    RoadGeometry road(m_length, m_lanes, m_laneWidth, m_directions, true, m_medianWidth);
+    m_stepper.SetConfig(BuildConfig());
+    m_state.Reset(road);
+    m_state.SetTypes(BuildTypes());
+    m_obstacleId = TrafficState::NONE;
+    m_laneChanges = 0;
+    m_stepper.ResetCrossings();
+    for (uint32_t k = 0; k < vehicles.size(); ++k)
+    {
+        TrafficState::VehicleInit init = vehicles[k];
+        NS_ABORT_MSG_IF(init.type > 2, "HighwayTraffic::Place: type " << init.type);
+        init.id = k;
+        m_state.Add(init);
+        if (init.type == 2)
+        {
+            m_obstacleId = k;
+        }
+    }
+    m_state.SortLanes();
+    m_models.assign(m_state.GetN(), nullptr);
+}
+
+double
+HighwayTraffic::GetStateTime() const
+{
+    return (Simulator::Now() - m_origin).GetSeconds();
 }
 
 uint32_t

@@ -73,6 +73,19 @@ class HighwayTraffic : public Object
     void Populate();
 
     /**
+     * \brief Places hand-made vehicles instead of populating the road (tests, small
+     * scenarios): the road and the vehicle classes come from the attributes, identifiers are
+     * the positions in the list, type 0 is a car, 1 a truck, 2 the obstacle class.
+     * \param vehicles the vehicles
+     */
+    void Place(const std::vector<TrafficState::VehicleInit>& vehicles);
+
+    /**
+     * \return the time on the traffic state's clock now (between two steps too) [s]
+     */
+    double GetStateTime() const;
+
+    /**
      * \brief Assigns fixed random variable streams.
      * \param stream first stream index
      * \return the number of streams used

@@ -2,12 +2,13 @@
  * SPDX-License-Identifier: GPL-2.0-only
  */
 
+#include "coordination-scenario.h"
+
 #include "ns3/boolean.h"
-#include "ns3/constant-speed-predictor.h"
 #include "ns3/coordination-controller.h"
-#include "ns3/coordination-manager.h"
 #include "ns3/double.h"
 #include "ns3/highway-traffic-helper.h"
+#include "ns3/mscm-helper.h"
 #include "ns3/rng-seed-manager.h"
 #include "ns3/simulator.h"
 #include "ns3/string.h"
@@ -17,75 +18,6 @@
 #include <set>
 
 using namespace ns3;
-
-namespace
-{
-
-/// A hand-built one-direction, three-lane road with a coordination manager (baseline).
-struct World
-{
-    TrafficState state{RoadGeometry(5000.0, 3, 3.5, 1, true, 0.0)};
-    TrafficStepper stepper;
-    std::unique_ptr<CoordinationManager> manager;
-    std::vector<CoordinationRecord> ended;
-    std::vector<CoordinationRecord> started;
-
-    explicit World(bool bothDirections = false, double separation = 500.0)
-    {
-        state.SetTypes({VehicleParams()});
-        LaneChangeTrigger::Config tc;
-        tc.overtakingOnly = !bothDirections;
-        CoordinationManager::Config mc;
-        mc.separation = separation;
-        manager = std::make_unique<CoordinationManager>(std::make_unique<ConstantSpeedPredictor>(),
-                                                        tc,
-                                                        mc);
-    }
-
-    uint32_t Add(uint32_t lane, double s, double v, double v0)
-    {
-        TrafficState::VehicleInit init;
-        init.id = state.GetN();
-        init.lane = lane;
-        init.position = s;
-        init.speed = v;
-        init.desiredSpeed = v0;
-        // MOBIL decisions at steps 5, 15, ...: out of phase with the first steps of a test.
-        init.lanePhase = 5;
-        uint32_t i = state.Add(init);
-        state.SortLanes();
-        return i;
-    }
-
-    /// One traffic step followed by the coordination logic.
-    void Step()
-    {
-        stepper.Step(state);
-        manager->AfterStep(state, stepper);
-        ended.insert(ended.end(), manager->GetEnded().begin(), manager->GetEnded().end());
-        started.insert(started.end(), manager->GetStarted().begin(), manager->GetStarted().end());
-    }
-
-    /// Steps until n coordinations started (at most maxSteps).
-    void RunUntilStarted(size_t n, int maxSteps = 100)
-    {
-        for (int k = 0; k < maxSteps && started.size() < n; ++k)
-        {
-            Step();
-        }
-    }
-
-    /// Steps until n coordinations ended (at most maxSteps).
-    void RunUntilEnded(size_t n, int maxSteps = 200)
-    {
-        for (int k = 0; k < maxSteps && ended.size() < n; ++k)
-        {
-            Step();
-        }
-    }
-};
-
-} // namespace
 
 /**
  * \ingroup intent-sharing-tests
@@ -104,10 +36,11 @@ class CoordinationOutcomeTestCase : public TestCase
     {
         // Success: the RV yields, the HV merges in front of it; the profile is released.
         {
-            World w;
+            CoordinationScenario w;
             uint32_t hv = w.Add(0, 1000.0, 30.0, 33.3);
             w.Add(0, 1040.0, 24.0, 24.0);
             uint32_t rv = w.Add(1, 990.0, 30.0, 33.3);
+            w.Build();
             w.RunUntilStarted(1);
             NS_TEST_ASSERT_MSG_EQ(w.started.size(), 1u, "triggered");
             if (w.started.size() < 1)
@@ -117,8 +50,8 @@ class CoordinationOutcomeTestCase : public TestCase
             const CoordinationRecord s = w.started.at(0);
             NS_TEST_ASSERT_MSG_EQ(s.hv, hv, "HV");
             NS_TEST_ASSERT_MSG_EQ(s.rv, rv, "RV");
-            NS_TEST_ASSERT_MSG_EQ(w.state.GetProfile(rv).active, true, "the RV yields");
-            NS_TEST_ASSERT_MSG_EQ(w.state.GetDirectedLane(hv), 1, "the HV is directed");
+            NS_TEST_ASSERT_MSG_EQ(w.State().GetProfile(rv).active, true, "the RV yields");
+            NS_TEST_ASSERT_MSG_EQ(w.State().GetDirectedLane(hv), 1, "the HV is directed");
             w.RunUntilEnded(1);
             NS_TEST_ASSERT_MSG_EQ(w.ended.size(), 1u, "ended");
             if (w.ended.size() < 1)
@@ -128,22 +61,35 @@ class CoordinationOutcomeTestCase : public TestCase
             const CoordinationRecord r = w.ended.at(0);
             NS_TEST_ASSERT_MSG_EQ(r.outcome, CoordinationRecord::SUCCESSFUL, "successful");
             NS_TEST_ASSERT_MSG_EQ(r.reason, CoordinationRecord::LANE_CHANGED, "lane changed");
-            NS_TEST_ASSERT_MSG_EQ(w.state.GetLane(hv), 1u, "the HV is in the target lane");
-            NS_TEST_ASSERT_MSG_EQ_TOL(r.actualTime, r.endTime, 1e-9, "ends when it changes");
+            NS_TEST_ASSERT_MSG_EQ(w.State().GetLane(hv), 1u, "the HV is in the target lane");
+            NS_TEST_ASSERT_MSG_EQ_TOL(r.actualTime,
+                                      w.State().GetLastLaneChange(hv),
+                                      1e-9,
+                                      "the time the traffic changed the HV's lane");
             NS_TEST_ASSERT_MSG_EQ((r.actualTime > r.triggerTime && r.actualTime <= r.timeoutTime),
                                   true,
                                   "actual time within the execution");
-            NS_TEST_ASSERT_MSG_EQ(w.state.GetProfile(rv).active, false, "profile released");
-            NS_TEST_ASSERT_MSG_EQ(w.state.GetDirectedLane(hv), -1, "HV released");
-            NS_TEST_ASSERT_MSG_EQ(w.manager->IsBusy(rv), false, "RV free again");
+            NS_TEST_ASSERT_MSG_EQ(r.requests,
+                                  1u,
+                                  "one Request (the ideal channel answers at once)");
+            NS_TEST_ASSERT_MSG_GT(r.confirmations, 0u, "Confirmations during the execution");
+            NS_TEST_ASSERT_MSG_EQ(w.State().GetProfile(rv).active, false, "profile released");
+            NS_TEST_ASSERT_MSG_EQ(w.State().GetDirectedLane(hv), -1, "HV released");
+            NS_TEST_ASSERT_MSG_EQ(w.App(rv)->GetAgent().IsBusy(), false, "RV free again");
+            const MscmStatistics& st = w.controller->GetMessageStatistics();
+            NS_TEST_ASSERT_MSG_EQ(st.types[MscmMessage::REQUEST].sent, 1u, "counted");
+            NS_TEST_ASSERT_MSG_EQ(st.types[MscmMessage::RESERVATION].sent,
+                                  r.confirmations,
+                                  "counted as the record says");
         }
         // Timeout: an RV that cannot yield (frozen) stays alongside; the HV never gets a gap.
         {
-            World w;
+            CoordinationScenario w;
             uint32_t hv = w.Add(0, 1000.0, 30.0, 33.3);
             w.Add(0, 1035.0, 24.0, 24.0);
             uint32_t rv = w.Add(1, 995.0, 24.0, 24.0);
-            w.state.SetFrozen(rv, true);
+            w.Build();
+            w.State().SetFrozen(rv, true);
             w.RunUntilEnded(1);
             NS_TEST_ASSERT_MSG_EQ(w.ended.size(), 1u, "ended");
             if (w.ended.size() < 1)
@@ -155,21 +101,22 @@ class CoordinationOutcomeTestCase : public TestCase
             NS_TEST_ASSERT_MSG_EQ(r.reason, CoordinationRecord::TIMEOUT, "timeout");
             NS_TEST_ASSERT_MSG_EQ_TOL(r.endTime, r.completionTime + 3.0, 0.1 + 1e-9, "at +3 s");
             NS_TEST_ASSERT_MSG_EQ(std::isnan(r.actualTime), true, "no lane change");
-            NS_TEST_ASSERT_MSG_EQ(w.state.GetLane(hv), 0u, "HV still in its lane");
+            NS_TEST_ASSERT_MSG_EQ(w.State().GetLane(hv), 0u, "HV still in its lane");
         }
         // The maneuver stops being beneficial: the slow leader leaves the HV's lane.
         {
-            World w;
+            CoordinationScenario w;
             uint32_t hv = w.Add(0, 1000.0, 30.0, 33.3);
             uint32_t slow = w.Add(0, 1040.0, 24.0, 24.0);
             w.Add(1, 990.0, 30.0, 33.3);
+            w.Build();
             w.RunUntilStarted(1);
             NS_TEST_ASSERT_MSG_EQ(w.started.size(), 1u, "triggered");
             if (w.started.size() < 1)
             {
                 return;
             }
-            w.state.MoveToLane(slow, 2);
+            w.State().MoveToLane(slow, 2);
             w.RunUntilEnded(1);
             NS_TEST_ASSERT_MSG_EQ(w.ended.size(), 1u, "ended");
             if (w.ended.size() < 1)
@@ -182,32 +129,26 @@ class CoordinationOutcomeTestCase : public TestCase
             NS_TEST_ASSERT_MSG_GT(r.endTime,
                                   r.intendedTime - 1e-9,
                                   "checked from the intended time");
-            NS_TEST_ASSERT_MSG_EQ(w.state.GetLane(hv), 0u, "HV stays");
+            NS_TEST_ASSERT_MSG_EQ(w.State().GetLane(hv), 0u, "HV stays");
         }
         // The HV changes lanes elsewhere.
         {
-            World w;
+            CoordinationScenario w;
             uint32_t hv = w.Add(1, 1000.0, 30.0, 33.3);
             w.Add(1, 1040.0, 24.0, 24.0);
             w.Add(2, 990.0, 30.0, 33.3);
             w.Add(0, 1002.0, 30.0, 30.0); // keeps the HV from moving right by itself
+            w.Build();
             w.RunUntilStarted(1);
             NS_TEST_ASSERT_MSG_EQ(w.started.size(), 1u, "triggered");
             if (w.started.size() < 1)
             {
                 return;
             }
-            w.state.MoveToLane(hv, 0);
-            // The logic sees the change at its next call (before plain MOBIL could undo it).
-            w.manager->AfterStep(w.state, w.stepper);
-            w.ended.insert(w.ended.end(),
-                           w.manager->GetEnded().begin(),
-                           w.manager->GetEnded().end());
-            NS_TEST_ASSERT_MSG_EQ(w.ended.size(),
-                                  1u,
-                                  "ended (HV " << w.started[0].hv << " from lane "
-                                               << w.started[0].fromLane << " at "
-                                               << w.started[0].triggerTime << ")");
+            w.State().MoveToLane(hv, 0);
+            // The HV's application sees the change after the next traffic step.
+            w.RunFor(0.1);
+            NS_TEST_ASSERT_MSG_EQ(w.ended.size(), 1u, "ended");
             if (w.ended.empty())
             {
                 return;
@@ -237,20 +178,23 @@ class CoordinationExclusionTestCase : public TestCase
     {
         // Two HVs on both sides want the same RV (separation off to let both try).
         {
-            World w(true, 0.0);
+            CoordinationScenario w;
+            w.controller->SetAttribute("Directions", StringValue("both"));
+            w.controller->SetAttribute("Separation", DoubleValue(0.0));
             w.Add(0, 1000.0, 30.0, 33.3);
             w.Add(0, 1040.0, 24.0, 24.0);
             uint32_t rv = w.Add(1, 990.0, 30.0, 33.3);
-            // A frozen RV keeps its speed: B's situation stays the same once A has the RV.
-            w.state.SetFrozen(rv, true);
             w.Add(2, 1000.0, 30.0, 33.3);
             w.Add(2, 1065.0, 16.0, 16.0); // below vCrit: B may pass it on the right
+            w.Build();
+            // A frozen RV keeps its speed: B's situation stays the same once A has the RV.
+            w.State().SetFrozen(rv, true);
             uint32_t busy = 0;
             for (int k = 0; k < 100; ++k)
             {
-                w.Step();
+                w.RunFor(0.1);
                 std::set<uint32_t> rvs;
-                for (const CoordinationRecord& a : w.manager->GetActive())
+                for (const CoordinationRecord& a : w.controller->GetActive())
                 {
                     if (a.outcome == CoordinationRecord::EXECUTING)
                     {
@@ -272,20 +216,37 @@ class CoordinationExclusionTestCase : public TestCase
             }
             NS_TEST_ASSERT_MSG_GT(busy, 0u, "the second HV was refused");
         }
-        // Two identical situations 300 m apart: only the first starts.
+        // Two identical situations 300 m apart: only the first starts, whether the simulator
+        // knows (oracle) or the second HV heard the first one's messages (heard); with the
+        // separation off, both start.
+        for (const char* mode : {"oracle", "heard", "off"})
         {
-            World w;
+            CoordinationScenario w;
+            if (std::string(mode) == "off")
+            {
+                w.controller->SetAttribute("Separation", DoubleValue(0.0));
+            }
+            else
+            {
+                w.controller->SetAttribute("SeparationMode", StringValue(mode));
+            }
+            // The second slow leader is farther ahead: that HV would trigger later, after it
+            // could hear the first coordination's messages.
             for (double x : {1000.0, 1300.0})
             {
                 w.Add(0, x, 30.0, 33.3);
-                w.Add(0, x + 40.0, 24.0, 24.0);
+                w.Add(0, x + (x < 1200.0 ? 40.0 : 55.0), 24.0, 24.0);
                 w.Add(1, x - 10.0, 30.0, 33.3);
             }
+            w.Build();
             w.RunUntilStarted(2, 30);
-            NS_TEST_ASSERT_MSG_EQ(w.started.size(), 1u, "separation");
-            if (w.started.size() < 1)
+            const bool off = std::string(mode) == "off";
+            NS_TEST_ASSERT_MSG_EQ(w.started.size(), off ? 2u : 1u, "separation " << mode);
+            if (off && w.started.size() == 2)
             {
-                return;
+                NS_TEST_ASSERT_MSG_GT(w.started[1].triggerTime,
+                                      w.started[0].triggerTime + 0.05,
+                                      "the second situation triggers later");
             }
         }
     }
@@ -299,8 +260,11 @@ class CoordinationExclusionTestCase : public TestCase
 class CoordinationLongRunTestCase : public TestCase
 {
   public:
-    CoordinationLongRunTestCase()
-        : TestCase("long run at density 25 (intent): RV adjacent, 500 m separation")
+    /// \param seconds simulated time
+    explicit CoordinationLongRunTestCase(double seconds)
+        : TestCase("run of " + std::to_string(static_cast<int>(seconds)) +
+                   " s at density 25 (intent): RV adjacent, 500 m separation"),
+          m_seconds(seconds)
     {
     }
 
@@ -338,15 +302,40 @@ class CoordinationLongRunTestCase : public TestCase
 
     void DoRun() override
     {
+        // The separation metric below must see violations when the rule is off.
+        Run(0.0);
+        NS_TEST_ASSERT_MSG_LT(m_minSeparation, 500.0, "without the rule HVs come closer");
+        Run(500.0);
+        NS_TEST_ASSERT_MSG_GT(m_started, 20u, "coordinations happened");
+        NS_TEST_ASSERT_MSG_GT(m_ended, 10u, "and ended");
+        NS_TEST_ASSERT_MSG_EQ(m_rvAdjacent, true, "every RV in the adjacent target lane");
+        NS_TEST_ASSERT_MSG_GT(m_minSeparation, 500.0 - 1e-9, "500 m between active HVs");
+        NS_TEST_ASSERT_MSG_EQ(m_rvTwice, false, "an RV named while still in a coordination");
+    }
+
+    /// \param separation the Separation attribute
+    void Run(double separation)
+    {
+        m_started = 0;
+        m_ended = 0;
+        m_rvAdjacent = true;
+        m_minSeparation = INFINITY;
+        m_rvTwice = false;
+        m_rvs.clear();
         uint64_t oldRun = RngSeedManager::GetRun();
         RngSeedManager::SetRun(1);
         HighwayTrafficHelper helper;
         helper.SetTrafficAttribute("Density", DoubleValue(25.0));
         m_traffic = helper.Create(0);
         RngSeedManager::SetRun(oldRun);
+        NodeContainer nodes = helper.Install(m_traffic);
         m_controller = CreateObject<CoordinationController>();
         m_controller->SetAttribute("Predictor", StringValue("intent"));
+        m_controller->SetAttribute("Separation", DoubleValue(separation));
         m_controller->Install(m_traffic);
+        MscmHelper mscm;
+        mscm.SetApplicationAttribute("SendIntents", BooleanValue(false));
+        mscm.AssignStreams(mscm.Install(m_controller, nodes), 0);
         m_controller->TraceConnectWithoutContext(
             "CoordinationStarted",
             MakeCallback(&CoordinationLongRunTestCase::Started, this));
@@ -354,18 +343,14 @@ class CoordinationLongRunTestCase : public TestCase
             "CoordinationEnded",
             MakeCallback(&CoordinationLongRunTestCase::Ended, this));
         m_traffic->Start();
-        Simulator::Stop(Seconds(300.0));
+        Simulator::Stop(Seconds(m_seconds));
         Simulator::Run();
         Simulator::Destroy();
-        NS_TEST_ASSERT_MSG_GT(m_started, 20u, "coordinations happened");
-        NS_TEST_ASSERT_MSG_GT(m_ended, 10u, "and ended");
-        NS_TEST_ASSERT_MSG_EQ(m_rvAdjacent, true, "every RV in the adjacent target lane");
-        NS_TEST_ASSERT_MSG_GT(m_minSeparation, 500.0 - 1e-9, "500 m between active HVs");
-        NS_TEST_ASSERT_MSG_EQ(m_rvTwice, false, "an RV named while still in a coordination");
         m_controller = nullptr;
         m_traffic = nullptr;
     }
 
+    double m_seconds;                         //!< simulated time
     Ptr<HighwayTraffic> m_traffic;            //!< traffic
     Ptr<CoordinationController> m_controller; //!< controller
     uint32_t m_started = 0;                   //!< started
@@ -388,7 +373,8 @@ class CoordinationTestSuite : public TestSuite
     {
         AddTestCase(new CoordinationOutcomeTestCase, TestCase::QUICK);
         AddTestCase(new CoordinationExclusionTestCase, TestCase::QUICK);
-        AddTestCase(new CoordinationLongRunTestCase, TestCase::QUICK);
+        AddTestCase(new CoordinationLongRunTestCase(60.0), TestCase::QUICK);
+        AddTestCase(new CoordinationLongRunTestCase(600.0), TestCase::EXTENSIVE);
     }
 };
 

@@ -1,0 +1,122 @@
+/*
+ * SPDX-License-Identifier: GPL-2.0-only
+ */
+
+#include "mscm-helper.h"
+
+#include "ns3/abort.h"
+#include "ns3/mscm-application.h"
+#include "ns3/packet-socket-helper.h"
+
+namespace ns3
+{
+
+MscmHelper::MscmHelper()
+{
+    m_appFactory.SetTypeId(MscmApplication::GetTypeId());
+    m_idealFactory.SetTypeId(IdealMscmChannel::GetTypeId());
+}
+
+bool
+MscmHelper::SetChannel(const std::string& channel)
+{
+    if (channel != "ideal" && channel != "wave")
+    {
+        return false;
+    }
+    m_wave = channel == "wave";
+    return true;
+}
+
+void
+MscmHelper::SetApplicationAttribute(const std::string& name, const AttributeValue& value)
+{
+    m_appFactory.Set(name, value);
+}
+
+void
+MscmHelper::SetIdealChannelAttribute(const std::string& name, const AttributeValue& value)
+{
+    m_idealFactory.Set(name, value);
+}
+
+void
+MscmHelper::EnablePcap(const std::string& prefix, const std::vector<uint32_t>& vehicles)
+{
+    m_pcapPrefix = prefix;
+    m_pcapVehicles = vehicles;
+}
+
+void
+MscmHelper::InstallRadio(Ptr<CoordinationController> controller, NodeContainer vehicles)
+{
+    m_radio.SetRoadLength(controller->GetTraffic()->GetRoad().GetLength());
+    m_devices = m_radio.Install(vehicles);
+    PacketSocketHelper sockets;
+    sockets.Install(vehicles);
+    if (m_pcapPrefix.empty())
+    {
+        return;
+    }
+    if (m_pcapVehicles.empty())
+    {
+        m_radio.EnablePcap(m_pcapPrefix, m_devices);
+    }
+    for (uint32_t v : m_pcapVehicles)
+    {
+        NS_ABORT_MSG_IF(v >= m_devices.GetN(), "MscmHelper: no vehicle " << v << " for pcap");
+        m_radio.EnablePcap(m_pcapPrefix, NetDeviceContainer(m_devices.Get(v)));
+    }
+}
+
+ApplicationContainer
+MscmHelper::Install(Ptr<CoordinationController> controller, NodeContainer vehicles)
+{
+    NS_ABORT_MSG_IF(!controller->GetTraffic(),
+                    "MscmHelper::Install: install the controller on the traffic first");
+    NS_ABORT_MSG_IF(vehicles.GetN() != controller->GetTraffic()->GetNVehicles(),
+                    "MscmHelper::Install: " << vehicles.GetN() << " nodes for "
+                                            << controller->GetTraffic()->GetNVehicles()
+                                            << " vehicles");
+    m_devices = NetDeviceContainer();
+    m_ideal = nullptr;
+    if (m_wave)
+    {
+        InstallRadio(controller, vehicles);
+    }
+    else
+    {
+        m_ideal = m_idealFactory.Create<IdealMscmChannel>();
+        m_ideal->SetController(controller);
+    }
+    ApplicationContainer apps;
+    for (uint32_t id = 0; id < vehicles.GetN(); ++id)
+    {
+        Ptr<MscmApplication> app = m_appFactory.Create<MscmApplication>();
+        vehicles.Get(id)->AddApplication(app);
+        app->Setup(controller, id, m_ideal);
+        apps.Add(app);
+    }
+    return apps;
+}
+
+int64_t
+MscmHelper::AssignStreams(ApplicationContainer apps, int64_t stream)
+{
+    int64_t used = 0;
+    for (uint32_t k = 0; k < apps.GetN(); ++k)
+    {
+        Ptr<MscmApplication> app = DynamicCast<MscmApplication>(apps.Get(k));
+        if (app)
+        {
+            used += app->AssignStreams(stream + used);
+        }
+    }
+    if (m_wave && m_devices.GetN() > 0)
+    {
+        used += m_radio.AssignStreams(m_devices, stream + used);
+    }
+    return used;
+}
+
+} // namespace ns3

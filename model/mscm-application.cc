@@ -1,0 +1,548 @@
+/*
+ * SPDX-License-Identifier: GPL-2.0-only
+ */
+
+#include "mscm-application.h"
+
+#include "ideal-mscm-channel.h"
+#include "intent-v2x-predictor.h"
+#include "mobil-model.h"
+#include "mscm-codec.h"
+#include "received-intent.h"
+
+#include "ns3/abort.h"
+#include "ns3/boolean.h"
+#include "ns3/double.h"
+#include "ns3/log.h"
+#include "ns3/node.h"
+#include "ns3/packet-socket-address.h"
+#include "ns3/packet-socket-factory.h"
+#include "ns3/packet.h"
+#include "ns3/pointer.h"
+#include "ns3/simulator.h"
+#include "ns3/uinteger.h"
+
+#include <cmath>
+
+namespace ns3
+{
+
+NS_LOG_COMPONENT_DEFINE("MscmApplication");
+
+NS_OBJECT_ENSURE_REGISTERED(MscmApplication);
+
+TypeId
+MscmApplication::GetTypeId()
+{
+    static TypeId tid =
+        TypeId("ns3::MscmApplication")
+            .SetParent<Application>()
+            .SetGroupName("IntentSharing")
+            .AddConstructor<MscmApplication>()
+            .AddAttribute("RequestInterval",
+                          "HV: time between two Requests during the negotiation",
+                          TimeValue(MilliSeconds(100)),
+                          MakeTimeAccessor(&MscmApplication::m_requestInterval),
+                          MakeTimeChecker(MilliSeconds(1)))
+            .AddAttribute("NegotiationTimeout",
+                          "HV: no Response within this time: unsuccessful negotiation",
+                          TimeValue(Seconds(1.0)),
+                          MakeTimeAccessor(&MscmApplication::m_negotiationTimeout),
+                          MakeTimeChecker(Seconds(0)))
+            .AddAttribute("ConfirmationInterval",
+                          "HV: time between two Confirmations (maneuverReservation) during "
+                          "the execution",
+                          TimeValue(MilliSeconds(100)),
+                          MakeTimeAccessor(&MscmApplication::m_confirmationInterval),
+                          MakeTimeChecker(MilliSeconds(1)))
+            .AddAttribute("TimeoutMargin",
+                          "HV: the execution times out this long after its initial estimate "
+                          "of the completion time",
+                          TimeValue(Seconds(3.0)),
+                          MakeTimeAccessor(&MscmApplication::m_timeoutMargin),
+                          MakeTimeChecker(Seconds(0)))
+            .AddAttribute("RvConfirmationTimeout",
+                          "RV: stops yielding when no message of its HV arrived for this long "
+                          "(five Confirmation periods by default)",
+                          TimeValue(MilliSeconds(500)),
+                          MakeTimeAccessor(&MscmApplication::m_rvConfirmationTimeout),
+                          MakeTimeChecker(MilliSeconds(1)))
+            .AddAttribute("MaxMessageAge",
+                          "Protocol messages older than this (by their timestamp) are stale "
+                          "and ignored",
+                          TimeValue(Seconds(1.0)),
+                          MakeTimeAccessor(&MscmApplication::m_maxMessageAge),
+                          MakeTimeChecker(Seconds(0)))
+            .AddAttribute("HeardLifetime",
+                          "Heard separation mode: a coordination heard of counts as active "
+                          "for this long after its last message",
+                          TimeValue(Seconds(1.0)),
+                          MakeTimeAccessor(&MscmApplication::m_heardLifetime),
+                          MakeTimeChecker(Seconds(0)))
+            .AddAttribute("SendIntents",
+                          "Whether the vehicle broadcasts Intents (its planned trajectory)",
+                          BooleanValue(true),
+                          MakeBooleanAccessor(&MscmApplication::m_sendIntents),
+                          MakeBooleanChecker())
+            .AddAttribute("IntentInterval",
+                          "Tracking trajectories: an Intent at least this often",
+                          TimeValue(Seconds(1.0)),
+                          MakeTimeAccessor(&MscmApplication::m_intentInterval),
+                          MakeTimeChecker(MilliSeconds(1)))
+            .AddAttribute("IntentPositionThreshold",
+                          "Tracking trajectories: a new Intent when the vehicle is this far "
+                          "from where its last Intent placed it [m] (CAM-style 4 m)",
+                          DoubleValue(4.0),
+                          MakeDoubleAccessor(&MscmApplication::m_intentPosition),
+                          MakeDoubleChecker<double>(0.0))
+            .AddAttribute("IntentSpeedThreshold",
+                          "Tracking trajectories: a new Intent when the speed differs this "
+                          "much from the last Intent's [m/s] (CAM-style 0.5 m/s)",
+                          DoubleValue(0.5),
+                          MakeDoubleAccessor(&MscmApplication::m_intentSpeed),
+                          MakeDoubleChecker<double>(0.0))
+            .AddAttribute("IntentPointInterval",
+                          "Time between two points of the trajectory an Intent carries",
+                          TimeValue(MilliSeconds(500)),
+                          MakeTimeAccessor(&MscmApplication::m_intentPointInterval),
+                          MakeTimeChecker(MilliSeconds(100)))
+            .AddAttribute("IntentHorizon",
+                          "Length of the planned trajectory an Intent carries",
+                          TimeValue(Seconds(6.0)),
+                          MakeTimeAccessor(&MscmApplication::m_intentHorizon),
+                          MakeTimeChecker(Seconds(0)))
+            .AddAttribute("MaxJitter",
+                          "802.11p: each message leaves after a uniform random delay in "
+                          "[0, MaxJitter), so that vehicles deciding on the same traffic step "
+                          "do not all seize the idle channel at the same instant",
+                          TimeValue(MilliSeconds(10)),
+                          MakeTimeAccessor(&MscmApplication::m_maxJitter),
+                          MakeTimeChecker(Seconds(0)))
+            .AddAttribute("Protocol",
+                          "Packet-socket protocol number of MSCM frames (802.11p)",
+                          UintegerValue(0x88dc),
+                          MakeUintegerAccessor(&MscmApplication::m_protocol),
+                          MakeUintegerChecker<uint16_t>())
+            .AddTraceSource("Tx",
+                            "A message was sent",
+                            MakeTraceSourceAccessor(&MscmApplication::m_txTrace),
+                            "ns3::MscmApplication::MessageTracedCallback")
+            .AddTraceSource("Rx",
+                            "A message was received and decoded",
+                            MakeTraceSourceAccessor(&MscmApplication::m_rxTrace),
+                            "ns3::MscmApplication::MessageTracedCallback")
+            .AddTraceSource("Drop",
+                            "A malformed packet was dropped",
+                            MakeTraceSourceAccessor(&MscmApplication::m_dropTrace),
+                            "ns3::MscmApplication::DropTracedCallback")
+            .AddTraceSource("Ignored",
+                            "A message was not acted upon (not for us, unknown maneuver, "
+                            "stale, out of order, wrong sender)",
+                            MakeTraceSourceAccessor(&MscmApplication::m_ignoredTrace),
+                            "ns3::MscmApplication::DropTracedCallback")
+            .AddTraceSource("StateChanged",
+                            "The HV or RV state machine changed state",
+                            MakeTraceSourceAccessor(&MscmApplication::m_stateTrace),
+                            "ns3::MscmApplication::StateTracedCallback")
+            .AddTraceSource("CoordinationEnded",
+                            "A coordination this vehicle led as HV ended",
+                            MakeTraceSourceAccessor(&MscmApplication::m_endedTrace),
+                            "ns3::CoordinationController::RecordTracedCallback");
+    return tid;
+}
+
+MscmApplication::MscmApplication()
+    : m_random(CreateObject<UniformRandomVariable>())
+{
+    NS_LOG_FUNCTION(this);
+}
+
+int64_t
+MscmApplication::AssignStreams(int64_t stream)
+{
+    m_random->SetStream(stream);
+    return 1;
+}
+
+MscmApplication::~MscmApplication()
+{
+    NS_LOG_FUNCTION(this);
+}
+
+void
+MscmApplication::DoDispose()
+{
+    m_controller = nullptr;
+    m_traffic = nullptr;
+    m_ideal = nullptr;
+    m_socket = nullptr;
+    m_agent.reset();
+    m_lastIntent.reset();
+    Application::DoDispose();
+}
+
+void
+MscmApplication::Setup(Ptr<CoordinationController> controller,
+                       uint32_t vehicle,
+                       Ptr<IdealMscmChannel> ideal)
+{
+    NS_LOG_FUNCTION(this << vehicle);
+    m_controller = controller;
+    m_traffic = controller->GetTraffic();
+    NS_ABORT_MSG_IF(!m_traffic,
+                    "MscmApplication::Setup: install the controller on a traffic first");
+    m_vehicle = vehicle;
+    m_ideal = ideal;
+    const LaneChangeTrigger::Config& tc = controller->GetTriggerCheck().GetTrigger().GetConfig();
+    MscmAgent::Config c;
+    c.requestInterval = m_requestInterval.GetSeconds();
+    c.negotiationTimeout = m_negotiationTimeout.GetSeconds();
+    c.confirmationInterval = m_confirmationInterval.GetSeconds();
+    c.timeoutMargin = m_timeoutMargin.GetSeconds();
+    c.rvConfirmationTimeout = m_rvConfirmationTimeout.GetSeconds();
+    c.maxMessageAge = m_maxMessageAge.GetSeconds();
+    c.rvDeceleration = tc.rvDeceleration;
+    c.rvDecelerationDuration = tc.rvDecelerationDuration;
+    c.separation = controller->GetSeparation();
+    c.heardLifetime = m_heardLifetime.GetSeconds();
+    m_agent = std::make_unique<MscmAgent>(vehicle, m_traffic->GetRoad(), c, *this);
+    controller->AddApplication(vehicle, this);
+}
+
+void
+MscmApplication::StartApplication()
+{
+    NS_LOG_FUNCTION(this);
+    NS_ABORT_MSG_IF(!m_agent, "MscmApplication started without Setup()");
+    m_running = true;
+    // Vehicles do not all start their Intent cycle on the same step.
+    m_lastIntentTime = Now() - m_random->GetValue(0.0, m_intentInterval.GetSeconds());
+    m_lastIntent.reset();
+    if (m_ideal)
+    {
+        m_ideal->Attach(this);
+        return;
+    }
+    Ptr<Node> node = GetNode();
+    NS_ABORT_MSG_IF(node->GetNDevices() == 0,
+                    "MscmApplication: vehicle " << m_vehicle << " has no 802.11p device");
+    Ptr<NetDevice> dev = node->GetDevice(0);
+    m_socket = Socket::CreateSocket(node, PacketSocketFactory::GetTypeId());
+    PacketSocketAddress local;
+    local.SetSingleDevice(dev->GetIfIndex());
+    local.SetPhysicalAddress(dev->GetAddress());
+    local.SetProtocol(m_protocol);
+    PacketSocketAddress remote;
+    remote.SetSingleDevice(dev->GetIfIndex());
+    remote.SetPhysicalAddress(dev->GetBroadcast());
+    remote.SetProtocol(m_protocol);
+    NS_ABORT_MSG_IF(m_socket->Bind(local) != 0 || m_socket->Connect(remote) != 0,
+                    "MscmApplication: cannot open the packet socket of vehicle " << m_vehicle);
+    m_socket->SetRecvCallback(MakeCallback(&MscmApplication::HandleRead, this));
+}
+
+void
+MscmApplication::StopApplication()
+{
+    NS_LOG_FUNCTION(this);
+    m_running = false;
+    if (m_socket)
+    {
+        m_socket->SetRecvCallback(MakeNullCallback<void, Ptr<Socket>>());
+        m_socket->Close();
+    }
+    if (m_ideal)
+    {
+        m_ideal->Detach(this);
+    }
+}
+
+double
+MscmApplication::Now() const
+{
+    return m_traffic->GetStateTime();
+}
+
+MscmAgent::Self
+MscmApplication::GetSelf() const
+{
+    const TrafficState& w = m_traffic->GetState();
+    const uint32_t i = m_vehicle;
+    MscmAgent::Self self;
+    self.state.direction = static_cast<uint8_t>(w.GetDirection(i));
+    self.state.lane = static_cast<uint8_t>(w.GetLane(i));
+    self.state.position = w.GetPosition(i);
+    self.state.speed = w.GetSpeed(i);
+    self.state.acceleration = w.GetAcceleration(i);
+    self.state.length = w.GetLength(i);
+    self.lastLaneChange = w.GetLastLaneChange(i);
+    return self;
+}
+
+void
+MscmApplication::Tick()
+{
+    if (!m_running)
+    {
+        return;
+    }
+    m_agent->Tick(GetSelf(), Now());
+}
+
+void
+MscmApplication::CheckTrigger()
+{
+    if (!m_running || m_agent->IsBusy())
+    {
+        return;
+    }
+    const TrafficState& w = m_traffic->GetState();
+    const uint32_t i = m_vehicle;
+    if (!TriggerCheck::IsEligible(w, i))
+    {
+        return;
+    }
+    TriggerCheck& check = m_controller->GetTriggerCheck();
+    const double now = Now();
+    const bool blocked =
+        m_controller->GetSeparationMode() == CoordinationController::ORACLE
+            ? m_controller->OracleActiveNear(i)
+            : m_agent->HeardActiveNear(w.GetRoad().X(w.GetDirection(i), w.GetPosition(i)), now);
+    if (blocked)
+    {
+        check.CountSkipped();
+        return;
+    }
+    const LaneChangeTrigger::Decision& d =
+        check.Check(w, m_traffic->GetStepper(), i, m_controller->GetPredictorFor(m_store));
+    if (!d.fire)
+    {
+        return;
+    }
+    CoordinationRecord r;
+    r.id = m_controller->NextCoordinationId();
+    r.hv = m_vehicle;
+    r.rv = d.rv;
+    r.direction = w.GetDirection(i);
+    r.fromLane = w.GetLane(i);
+    r.targetLane = d.targetLane;
+    r.triggerTime = now;
+    r.triggerPosition = w.GetPosition(i);
+    r.intendedTime = d.intendedTime;
+    r.completionTime = d.completionTime;
+    m_agent->Start(r, GetSelf(), now);
+    m_controller->NotifyStarted(m_agent->GetHostRecord());
+}
+
+void
+MscmApplication::TrackIntent()
+{
+    if (!m_running || !m_sendIntents)
+    {
+        return;
+    }
+    const double now = Now();
+    if (now - m_lastIntentTime + 1e-9 >= m_intentInterval.GetSeconds())
+    {
+        SendIntent();
+        return;
+    }
+    const TrafficState& w = m_traffic->GetState();
+    double s;
+    double v;
+    uint32_t lane;
+    if (!m_lastIntent)
+    {
+        return;
+    }
+    m_lastIntent->At(now, s, v, lane);
+    const double ds = w.GetRoad().Signed(w.GetRoad().Wrap(s), w.GetPosition(m_vehicle));
+    if (std::abs(ds) > m_intentPosition || std::abs(v - w.GetSpeed(m_vehicle)) > m_intentSpeed ||
+        lane != w.GetLane(m_vehicle))
+    {
+        SendIntent();
+    }
+}
+
+void
+MscmApplication::SendIntent()
+{
+    const TrafficState& w = m_traffic->GetState();
+    // Once per Intent is often enough to forget what nobody may use any more.
+    m_store.Expire(Now(), m_controller->GetMaxIntentAge());
+    IntentV2xPredictor& planner = m_controller->GetPlanner();
+    planner.SetStore(&m_store);
+    planner.Plan(w,
+                 m_vehicle,
+                 m_intentHorizon.GetSeconds(),
+                 m_intentPointInterval.GetSeconds(),
+                 m_plan);
+    MscmMessage m;
+    m.type = MscmMessage::INTENT;
+    m.timestamp = Now();
+    m.source = m_vehicle;
+    m.state = GetSelf().state;
+    m.trajectory = m_plan;
+    m_lastIntentTime = m.timestamp;
+    ++m_intentsSent;
+    Send(m);
+}
+
+void
+MscmApplication::Send(const MscmMessage& m)
+{
+    const uint32_t bytes = MscmCodec::GetSerializedSize(m);
+    MscmStatistics& stats = m_controller->GetStatistics();
+    ++stats.types[m.type].sent;
+    stats.types[m.type].bytesSent += bytes;
+    m_txTrace(m_vehicle, m, bytes);
+    NS_LOG_LOGIC("t=" << m.timestamp << " vehicle " << m_vehicle << " sends "
+                      << MscmMessage::TypeName(m.type) << " (" << bytes << " B)");
+    if (m.type == MscmMessage::INTENT)
+    {
+        m_controller->CountIntentAudience(m_vehicle);
+    }
+    if (m_ideal)
+    {
+        CoordinationController::Decoded d = m_controller->Share(m, bytes);
+        if (m.type == MscmMessage::INTENT)
+        {
+            m_lastIntent = d.intent;
+        }
+        m_ideal->Send(m_vehicle, d);
+        return;
+    }
+    if (m.type == MscmMessage::INTENT)
+    {
+        m_lastIntent =
+            ReceivedIntent::Create(m, m_traffic->GetRoad(), m_traffic->GetState().GetTypes());
+    }
+    if (!m_socket)
+    {
+        return;
+    }
+    m_buffer.resize(bytes);
+    MscmCodec::Serialize(m, m_buffer.data());
+    Ptr<Packet> packet = Create<Packet>(m_buffer.data(), bytes);
+    const double jitter = m_random->GetValue(0.0, m_maxJitter.GetSeconds());
+    Simulator::Schedule(Seconds(jitter), &MscmApplication::Transmit, this, packet);
+}
+
+void
+MscmApplication::Transmit(Ptr<Packet> packet)
+{
+    if (m_running && m_socket)
+    {
+        m_socket->Send(packet);
+    }
+}
+
+void
+MscmApplication::HandleRead(Ptr<Socket> socket)
+{
+    Ptr<Packet> packet;
+    while ((packet = socket->Recv()))
+    {
+        const CoordinationController::Decoded& d = m_controller->Decode(packet);
+        if (!d.message)
+        {
+            ++m_controller->GetStatistics().malformed;
+            m_dropTrace(m_vehicle, "malformed");
+            NS_LOG_LOGIC("vehicle " << m_vehicle << " drops a malformed packet of "
+                                    << packet->GetSize() << " B");
+            continue;
+        }
+        Deliver(d);
+    }
+}
+
+void
+MscmApplication::Deliver(const CoordinationController::Decoded& d)
+{
+    if (!m_running || !d.message)
+    {
+        return;
+    }
+    const MscmMessage& m = *d.message;
+    if (m.source == m_vehicle)
+    {
+        return;
+    }
+    MscmStatistics& stats = m_controller->GetStatistics();
+    ++stats.types[m.type].received;
+    stats.types[m.type].bytesReceived += d.bytes;
+    m_rxTrace(m_vehicle, m, d.bytes);
+    if (m.type == MscmMessage::INTENT)
+    {
+        if (!stats.intentsDelivered.empty())
+        {
+            auto bin = static_cast<size_t>(m_controller->Distance(m.source, m_vehicle) /
+                                           stats.distanceBin);
+            if (bin < stats.intentsDelivered.size())
+            {
+                ++stats.intentsDelivered[bin];
+            }
+        }
+        if (d.intent && !m_store.Add(d.intent, Now()))
+        {
+            Ignored(m, MscmStatistics::OUT_OF_ORDER);
+        }
+        return;
+    }
+    m_agent->Receive(m, GetSelf(), Now());
+}
+
+void
+MscmApplication::ImposeProfile(const AccelerationProfile& profile)
+{
+    m_traffic->GetControlState().ImposeProfile(m_vehicle, profile);
+}
+
+void
+MscmApplication::ReleaseProfile()
+{
+    m_traffic->GetControlState().ReleaseProfile(m_vehicle);
+}
+
+void
+MscmApplication::SetDirectedLane(int32_t lane)
+{
+    m_traffic->GetControlState().SetDirectedLane(m_vehicle, lane);
+}
+
+bool
+MscmApplication::IsStillBeneficial(uint32_t lane)
+{
+    const TrafficState& w = m_traffic->GetState();
+    MobilModel::Evaluation e = MobilModel::Evaluate(w, m_traffic->GetStepper(), m_vehicle, lane);
+    return e.allowed &&
+           e.IsBeneficial(m_controller->GetTriggerCheck().GetTrigger().GetConfig().benefit);
+}
+
+void
+MscmApplication::StateChanged(MscmAgent::Role role,
+                              MscmAgent::State from,
+                              MscmAgent::State to,
+                              uint32_t maneuverId)
+{
+    NS_LOG_INFO("t=" << Now() << " vehicle " << m_vehicle
+                     << (role == MscmAgent::HOST ? " HV " : " RV ") << int(from) << " -> "
+                     << int(to) << " maneuver " << maneuverId);
+    m_stateTrace(m_vehicle, role, from, to, maneuverId);
+}
+
+void
+MscmApplication::Ended(const CoordinationRecord& record)
+{
+    m_endedTrace(record);
+    m_controller->NotifyEnded(record);
+}
+
+void
+MscmApplication::Ignored(const MscmMessage& m, MscmStatistics::Ignored why)
+{
+    ++m_controller->GetStatistics().ignored[why];
+    m_ignoredTrace(m_vehicle, MscmStatistics::IgnoredName(why));
+}
+
+} // namespace ns3

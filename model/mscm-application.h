@@ -1,0 +1,210 @@
+/*
+ * SPDX-License-Identifier: GPL-2.0-only
+ */
+
+#ifndef INTENT_SHARING_MSCM_APPLICATION_H
+#define INTENT_SHARING_MSCM_APPLICATION_H
+
+#include "coordination-controller.h"
+#include "intent-store.h"
+#include "mscm-agent.h"
+#include "mscm-message.h"
+
+#include "ns3/application.h"
+#include "ns3/nstime.h"
+#include "ns3/ptr.h"
+#include "ns3/random-variable-stream.h"
+#include "ns3/socket.h"
+#include "ns3/traced-callback.h"
+
+#include <memory>
+#include <vector>
+
+namespace ns3
+{
+
+class IdealMscmChannel;
+
+/**
+ * \ingroup intent-sharing
+ * \brief The J3186 Maneuver Sharing and Coordination service of one vehicle.
+ *
+ * Runs the vehicle's MscmAgent (HV and RV state machines), its periodic trigger check on its
+ * own knowledge, and its Intents by the tracking-trajectories rule: an Intent carrying the
+ * vehicle's planned trajectory is sent when the vehicle's actual position or speed deviates
+ * from the last Intent sent by more than IntentPositionThreshold or IntentSpeedThreshold, or
+ * when IntentInterval has passed. Messages travel either over 802.11p (a packet socket on the
+ * node's wave device, broadcast) or over an IdealMscmChannel. Received Intents go to the
+ * vehicle's IntentStore (what intent-v2x predicts from); protocol messages to the agent.
+ */
+class MscmApplication : public Application, private MscmAgent::Actions
+{
+  public:
+    /**
+     * \brief Get the type ID.
+     * \return the object TypeId
+     */
+    static TypeId GetTypeId();
+
+    MscmApplication();
+    ~MscmApplication() override;
+
+    /**
+     * TracedCallback signature for messages.
+     * \param [in] id the vehicle's identifier
+     * \param [in] message the message
+     * \param [in] bytes its encoded size
+     */
+    typedef void (*MessageTracedCallback)(uint32_t id, const MscmMessage& message, uint32_t bytes);
+
+    /**
+     * TracedCallback signature for dropped packets and ignored messages.
+     * \param [in] id the vehicle's identifier
+     * \param [in] reason why
+     */
+    typedef void (*DropTracedCallback)(uint32_t id, const std::string& reason);
+
+    /**
+     * TracedCallback signature for state changes.
+     * \param [in] id the vehicle's identifier
+     * \param [in] role 0 HV side, 1 RV side
+     * \param [in] from previous state (0 awareness, 1 negotiation, 2 execution)
+     * \param [in] to new state
+     * \param [in] maneuver the maneuver id
+     */
+    typedef void (*StateTracedCallback)(uint32_t id,
+                                        uint8_t role,
+                                        uint8_t from,
+                                        uint8_t to,
+                                        uint32_t maneuver);
+
+    /**
+     * \brief Binds the application to its vehicle (before it starts).
+     * \param controller the run's controller (traffic, predictor, counters)
+     * \param vehicle the vehicle identifier
+     * \param ideal the ideal channel to use, or nullptr for the node's 802.11p device
+     */
+    void Setup(Ptr<CoordinationController> controller,
+               uint32_t vehicle,
+               Ptr<IdealMscmChannel> ideal = nullptr);
+
+    /**
+     * \brief Assigns a fixed random stream (the start of the Intent cycle, the jitter).
+     * \param stream the stream index
+     * \return the number of streams used
+     */
+    int64_t AssignStreams(int64_t stream);
+
+    /// \return the vehicle identifier
+    uint32_t GetVehicleId() const
+    {
+        return m_vehicle;
+    }
+
+    /// \return the protocol logic
+    const MscmAgent& GetAgent() const
+    {
+        return *m_agent;
+    }
+
+    /// \return the Intents received
+    const IntentStore& GetIntentStore() const
+    {
+        return m_store;
+    }
+
+    /// \return Intents sent by this vehicle
+    uint64_t GetIntentsSent() const
+    {
+        return m_intentsSent;
+    }
+
+    // Called by the controller after every traffic step, in vehicle order.
+
+    /// \brief Timers and execution checks.
+    void Tick();
+    /// \brief The periodic trigger check (the controller calls it every CheckInterval).
+    void CheckTrigger();
+    /// \brief The tracking-trajectories rule.
+    void TrackIntent();
+
+    /**
+     * \brief A message arrived (from the radio after decoding, or from the ideal channel).
+     * \param d the shared decoded transmission
+     */
+    void Deliver(const CoordinationController::Decoded& d);
+
+  protected:
+    void DoDispose() override;
+
+  private:
+    void StartApplication() override;
+    void StopApplication() override;
+
+    // MscmAgent::Actions
+    void Send(const MscmMessage& m) override;
+    void ImposeProfile(const AccelerationProfile& profile) override;
+    void ReleaseProfile() override;
+    void SetDirectedLane(int32_t lane) override;
+    bool IsStillBeneficial(uint32_t lane) override;
+    void StateChanged(MscmAgent::Role role,
+                      MscmAgent::State from,
+                      MscmAgent::State to,
+                      uint32_t maneuverId) override;
+    void Ended(const CoordinationRecord& record) override;
+    void Ignored(const MscmMessage& m, MscmStatistics::Ignored why) override;
+
+    /// \return what the vehicle knows of itself now
+    MscmAgent::Self GetSelf() const;
+    /// \return the current time on the traffic's clock [s]
+    double Now() const;
+    /// \brief Socket receive callback.
+    void HandleRead(Ptr<Socket> socket);
+    /// \brief Hands a packet to the socket (after the jitter).
+    void Transmit(Ptr<Packet> packet);
+    /// \brief Computes the planned trajectory and sends an Intent.
+    void SendIntent();
+
+    Ptr<CoordinationController> m_controller;           //!< the run
+    Ptr<HighwayTraffic> m_traffic;                      //!< the traffic
+    Ptr<IdealMscmChannel> m_ideal;                      //!< ideal channel, or null for 802.11p
+    Ptr<Socket> m_socket;                               //!< packet socket (802.11p)
+    uint32_t m_vehicle = 0;                             //!< vehicle identifier
+    std::unique_ptr<MscmAgent> m_agent;                 //!< protocol logic
+    IntentStore m_store;                                //!< received Intents
+    std::shared_ptr<const ReceivedIntent> m_lastIntent; //!< the last Intent sent
+    double m_lastIntentTime = -1e30;                    //!< when it was sent [s]
+    uint64_t m_intentsSent = 0;                         //!< Intents sent
+    std::vector<MscmTrajectoryPoint> m_plan;            //!< scratch planned trajectory
+    bool m_running = false;                             //!< between start and stop
+    std::vector<uint8_t> m_buffer;                      //!< scratch encoding
+    Ptr<UniformRandomVariable> m_random;                //!< Intent phase and jitter
+
+    // Attributes.
+    Time m_requestInterval;       //!< Request period
+    Time m_negotiationTimeout;    //!< negotiation timeout
+    Time m_confirmationInterval;  //!< Confirmation period
+    Time m_timeoutMargin;         //!< execution timeout after the completion estimate
+    Time m_rvConfirmationTimeout; //!< RV releases after this silence
+    Time m_maxMessageAge;         //!< older messages are stale
+    Time m_heardLifetime;         //!< heard-mode memory of a coordination
+    bool m_sendIntents;           //!< whether the vehicle sends Intents
+    Time m_intentInterval;        //!< Intent at least this often
+    double m_intentPosition;      //!< tracking threshold on position [m]
+    double m_intentSpeed;         //!< tracking threshold on speed [m/s]
+    Time m_intentPointInterval;   //!< time between trajectory points
+    Time m_intentHorizon;         //!< length of the planned trajectory
+    Time m_maxJitter;             //!< 802.11p transmit jitter
+    uint16_t m_protocol;          //!< packet socket protocol number
+
+    TracedCallback<uint32_t, const MscmMessage&, uint32_t> m_txTrace;           //!< sent
+    TracedCallback<uint32_t, const MscmMessage&, uint32_t> m_rxTrace;           //!< received
+    TracedCallback<uint32_t, const std::string&> m_dropTrace;                   //!< malformed
+    TracedCallback<uint32_t, const std::string&> m_ignoredTrace;                //!< not acted upon
+    TracedCallback<uint32_t, uint8_t, uint8_t, uint8_t, uint32_t> m_stateTrace; //!< states
+    TracedCallback<const CoordinationRecord&> m_endedTrace; //!< this vehicle's outcomes
+};
+
+} // namespace ns3
+
+#endif /* INTENT_SHARING_MSCM_APPLICATION_H */

@@ -1,0 +1,136 @@
+/*
+ * SPDX-License-Identifier: GPL-2.0-only
+ */
+
+#include "trigger-check.h"
+
+#include "idm-model.h"
+#include "mobil-model.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace ns3
+{
+
+TriggerCheck::TriggerCheck(const LaneChangeTrigger::Config& trigger, const Config& config)
+    : m_trigger(trigger),
+      m_config(config)
+{
+}
+
+std::string
+TriggerCheck::Validate(const LaneChangeTrigger::Config& trigger, const Config& config)
+{
+    std::ostringstream os;
+    if (config.horizon + 1e-9 < trigger.window)
+    {
+        os << "the prediction horizon (ns3::CoordinationController::Horizon = " << config.horizon
+           << " s) must cover the trigger window (TriggerWindow = " << trigger.window << " s)";
+    }
+    else if (!(config.checkInterval > 0.0))
+    {
+        os << "ns3::CoordinationController::CheckInterval must be > 0";
+    }
+    return os.str();
+}
+
+bool
+TriggerCheck::IsDue(const TrafficState& world, const TrafficStepper& stepper) const
+{
+    const auto every = std::max<uint64_t>(
+        1,
+        static_cast<uint64_t>(std::lround(m_config.checkInterval / stepper.GetConfig().timeStep)));
+    return world.GetStep() % every == 0;
+}
+
+bool
+TriggerCheck::IsEligible(const TrafficState& world, uint32_t i)
+{
+    return !world.GetParams(i).IsObstacle() && !world.IsFrozen(i) &&
+           !world.GetProfile(i).IsActiveAt(world.GetTime());
+}
+
+bool
+TriggerCheck::PassesPrefilter(const TrafficState& world, const TrafficStepper& stepper, uint32_t i)
+{
+    const VehicleParams& p = world.GetParams(i);
+    const RoadGeometry& road = world.GetRoad();
+    const uint32_t lane = world.GetLane(i);
+    const uint32_t lanes = road.GetLanesPerDirection();
+    const LaneChangeTrigger::Config& tc = m_trigger.GetConfig();
+    for (int d : {+1, -1})
+    {
+        int target = static_cast<int>(lane) + d;
+        if (target < 0 || target >= static_cast<int>(lanes) ||
+            static_cast<uint32_t>(target) > p.highestLane || (d < 0 && tc.overtakingOnly))
+        {
+            continue;
+        }
+        // Something in the target lane must be able to obstruct within the window...
+        uint32_t gl = road.GlobalLane(world.GetDirection(i), target);
+        uint32_t f = world.FollowerAt(gl, world.GetPosition(i), i);
+        if (f == TrafficState::NONE || world.Gap(f, i) > m_config.prefilterRange)
+        {
+            continue;
+        }
+        MobilModel::Evaluation e = MobilModel::Evaluate(world, stepper, i, target);
+        if (!e.allowed)
+        {
+            continue;
+        }
+        double benefit =
+            tc.benefit == MobilModel::OWN_GAIN ? e.ownGain - e.ownThreshold : e.incentive;
+        if (benefit > 0.0 && e.safe)
+        {
+            continue; // free now: no help needed
+        }
+        // ... and the change must be, or become, worth it: nearly beneficial now, or the ego
+        // closes in on a slower leader within the window.
+        if (benefit > -m_config.prefilterMargin)
+        {
+            return true;
+        }
+        uint32_t l = world.Leader(i);
+        double v = world.GetSpeed(i);
+        if (l != TrafficState::NONE && v > world.GetSpeed(l))
+        {
+            double gapLater = world.Gap(i, l) - (v - world.GetSpeed(l)) * tc.window;
+            if (gapLater < IdmModel::DesiredGap(v,
+                                                0.0,
+                                                p.timeGap,
+                                                p.maxAcceleration,
+                                                p.comfortableDeceleration,
+                                                p.minimumGap))
+            {
+                return true;
+            }
+        }
+    }
+    return false;
+}
+
+const LaneChangeTrigger::Decision&
+TriggerCheck::Check(const TrafficState& world,
+                    const TrafficStepper& stepper,
+                    uint32_t i,
+                    TrajectoryPredictor& predictor)
+{
+    ++m_counters.checks;
+    if (m_config.prefilter && !PassesPrefilter(world, stepper, i))
+    {
+        m_decision = LaneChangeTrigger::Decision();
+        m_decision.hv = world.GetId(i);
+        return m_decision;
+    }
+    ++m_counters.predictions;
+    predictor.Predict(world, i, m_config.horizon, m_scene);
+    m_decision = m_trigger.Evaluate(m_scene, world.GetTypes(), stepper);
+    if (m_decision.fire)
+    {
+        ++m_counters.triggers;
+    }
+    return m_decision;
+}
+
+} // namespace ns3

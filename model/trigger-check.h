@@ -1,0 +1,137 @@
+/*
+ * SPDX-License-Identifier: GPL-2.0-only
+ */
+
+#ifndef INTENT_SHARING_TRIGGER_CHECK_H
+#define INTENT_SHARING_TRIGGER_CHECK_H
+
+#include "lane-change-trigger.h"
+#include "predicted-scene.h"
+#include "traffic-state.h"
+#include "traffic-stepper.h"
+#include "trajectory-predictor.h"
+
+#include <cstdint>
+
+namespace ns3
+{
+
+/**
+ * \brief One vehicle's periodic check whether to start a coordination: a cheap pre-filter,
+ * then its predictor and the trigger.
+ *
+ * Every vehicle runs the same computation on its own knowledge (the predictor it is given
+ * reads only what that vehicle may know), so one instance, with its scratch scene, serves all
+ * vehicles in turn. Plain C++.
+ */
+class TriggerCheck
+{
+  public:
+    /// Settings.
+    struct Config
+    {
+        double checkInterval = 0.1;    //!< time between two checks of a vehicle [s]
+        double horizon = 6.0;          //!< prediction horizon [s] (>= trigger window)
+        bool prefilter = true;         //!< skip vehicles that cannot trigger (cheap test)
+        double prefilterRange = 150.0; //!< target-lane follower at most this far behind [m]
+        double prefilterMargin = 0.3;  //!< own gain may be this far below a_th now [m/s^2]
+    };
+
+    /// Counters of the checks (for calibration and benchmarks).
+    struct Counters
+    {
+        uint64_t checks = 0;      //!< vehicle checks due
+        uint64_t predictions = 0; //!< checks that passed the pre-filter
+        uint64_t triggers = 0;    //!< checks that fired
+    };
+
+    /**
+     * \param trigger trigger settings
+     * \param config settings
+     */
+    TriggerCheck(const LaneChangeTrigger::Config& trigger, const Config& config);
+
+    /**
+     * \param trigger trigger settings
+     * \param config settings
+     * \return an empty string if the settings are consistent, else what is wrong
+     */
+    static std::string Validate(const LaneChangeTrigger::Config& trigger, const Config& config);
+
+    /**
+     * \param world the traffic state
+     * \param stepper the traffic's stepper
+     * \return true if the vehicles check at this step (every checkInterval)
+     */
+    bool IsDue(const TrafficState& world, const TrafficStepper& stepper) const;
+
+    /**
+     * \param world the traffic state
+     * \param i vehicle index
+     * \return true if the vehicle may start a coordination at all now (not an obstacle, not
+     * a frozen window vehicle, no imposed profile)
+     */
+    static bool IsEligible(const TrafficState& world, uint32_t i);
+
+    /**
+     * \brief Checks vehicle i (counted as a check).
+     * \param world the traffic state
+     * \param stepper the traffic's stepper
+     * \param i vehicle index
+     * \param predictor the vehicle's predictor
+     * \return the trigger's decision (fire == false if the pre-filter rejected it)
+     */
+    const LaneChangeTrigger::Decision& Check(const TrafficState& world,
+                                             const TrafficStepper& stepper,
+                                             uint32_t i,
+                                             TrajectoryPredictor& predictor);
+
+    /// \brief Counts a due check that was skipped before the pre-filter (e.g. separation).
+    void CountSkipped()
+    {
+        ++m_counters.checks;
+    }
+
+    /**
+     * \param world the traffic state
+     * \param stepper the traffic's stepper
+     * \param i vehicle index
+     * \return true if vehicle i could possibly trigger now (cheap)
+     */
+    bool PassesPrefilter(const TrafficState& world, const TrafficStepper& stepper, uint32_t i);
+
+    /// \return the counters
+    const Counters& GetCounters() const
+    {
+        return m_counters;
+    }
+
+    /// \return the trigger
+    LaneChangeTrigger& GetTrigger()
+    {
+        return m_trigger;
+    }
+
+    /// \return the settings
+    const Config& GetConfig() const
+    {
+        return m_config;
+    }
+
+    /// \return the scene of the last prediction
+    const PredictedScene& GetScene() const
+    {
+        return m_scene;
+    }
+
+  private:
+    LaneChangeTrigger m_trigger;            //!< trigger
+    Config m_config;                        //!< settings
+    PredictedScene m_scene;                 //!< scratch scene
+    Counters m_counters;                    //!< counters
+    LaneChangeTrigger::Decision m_decision; //!< last decision
+};
+
+} // namespace ns3
+
+#endif /* INTENT_SHARING_TRIGGER_CHECK_H */
