@@ -27,6 +27,8 @@ set(intent_sharing_sources
     model/coordination-manager.cc
     model/coordination-controller.cc
     model/mscm-message.cc
+    model/mscm-codec.cc
+    model/mscm-header.cc
     helper/highway-traffic-helper.cc
 )
 
@@ -53,6 +55,8 @@ set(intent_sharing_headers
     model/coordination-manager.h
     model/coordination-controller.h
     model/mscm-message.h
+    model/mscm-codec.h
+    model/mscm-header.h
     model/mscm-statistics.h
     helper/highway-traffic-helper.h
 )
@@ -67,6 +71,8 @@ set(intent_sharing_test_sources
     test/predictor-test-suite.cc
     test/trigger-test-suite.cc
     test/coordination-test-suite.cc
+    test/mscm-codec-checks.cc
+    test/mscm-header-test-suite.cc
 )
 
 build_lib(
