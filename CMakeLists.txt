@@ -30,6 +30,8 @@ set(intent_sharing_sources
     model/mscm-message.cc
     model/mscm-application.cc
     model/ideal-mscm-channel.cc
+    model/mscm-codec.cc
+    model/mscm-header.cc
     helper/highway-traffic-helper.cc
     helper/mscm-helper.cc
 )
@@ -57,6 +59,8 @@ set(intent_sharing_headers
     model/mscm-agent.h
     model/coordination-controller.h
     model/mscm-message.h
+    model/mscm-codec.h
+    model/mscm-header.h
     model/mscm-statistics.h
     model/mscm-application.h
     model/ideal-mscm-channel.h
@@ -75,6 +79,8 @@ set(intent_sharing_test_sources
     test/trigger-test-suite.cc
     test/coordination-test-suite.cc
     test/mscm-agent-test-suite.cc
+    test/mscm-codec-checks.cc
+    test/mscm-header-test-suite.cc
 )
 
 build_lib(
