@@ -28,6 +28,7 @@ set(intent_sharing_sources
     model/mscm-agent.cc
     model/coordination-controller.cc
     model/mscm-message.cc
+    model/mscm-statistics.cc
     model/mscm-application.cc
     model/ideal-mscm-channel.cc
     model/mscm-codec.cc
@@ -79,6 +80,7 @@ set(intent_sharing_test_sources
     test/trigger-test-suite.cc
     test/coordination-test-suite.cc
     test/mscm-agent-test-suite.cc
+    test/mscm-protocol-test-suite.cc
     test/mscm-codec-checks.cc
     test/mscm-header-test-suite.cc
 )

@@ -285,6 +285,8 @@ main(int argc, char* argv[])
         }
         std::cout << "\n";
     }
+    std::cout << "channel " << p.channel << "\n";
+    coordination->GetMessageStatistics().Print(std::cout);
     std::cout << "since the start: trigger checks " << coordination->GetCounters().checks
               << ", predictions " << coordination->GetCounters().predictions << ", triggers "
               << coordination->GetCounters().triggers << std::endl;

@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cstdint>
+#include <ostream>
 #include <vector>
 
 namespace ns3
@@ -47,6 +48,13 @@ struct MscmStatistics
     double distanceBin = 100.0;             //!< width of the Intent delivery bins [m]
     std::vector<uint64_t> intentsInRange;   //!< per bin: (Intent, vehicle in the bin) pairs
     std::vector<uint64_t> intentsDelivered; //!< per bin: of those, Intents decoded there
+
+    /**
+     * \brief Prints the run's message summary: per type sent, received and bytes; malformed
+     * and ignored counts; the Intent delivery ratio per distance bin.
+     * \param os the stream
+     */
+    void Print(std::ostream& os) const;
 
     /// \param r a reason \return its name
     static const char* IgnoredName(Ignored r)

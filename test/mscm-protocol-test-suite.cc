@@ -1,0 +1,457 @@
+/*
+ * SPDX-License-Identifier: GPL-2.0-only
+ */
+
+#include "coordination-scenario.h"
+
+#include "ns3/boolean.h"
+#include "ns3/double.h"
+#include "ns3/error-model.h"
+#include "ns3/mscm-codec.h"
+#include "ns3/packet-socket-address.h"
+#include "ns3/packet-socket-factory.h"
+#include "ns3/pointer.h"
+#include "ns3/test.h"
+#include "ns3/wifi-net-device.h"
+#include "ns3/wifi-phy.h"
+
+#include <cmath>
+#include <map>
+
+using namespace ns3;
+
+namespace
+{
+
+/// The reference situation: an HV in lane 0 behind a slower car, an RV in lane 1 alongside.
+/// \param w the scenario \param x the HV's position \return {HV, RV}
+std::pair<uint32_t, uint32_t>
+Reference(CoordinationScenario& w, double x = 1000.0)
+{
+    uint32_t hv = w.Add(0, x, 30.0, 33.3);
+    w.Add(0, x + 40.0, 24.0, 24.0);
+    uint32_t rv = w.Add(1, x - 10.0, 30.0, 33.3);
+    return {hv, rv};
+}
+
+/// \param w the scenario \param id a vehicle \return its PHY
+Ptr<WifiPhy>
+Phy(CoordinationScenario& w, uint32_t id)
+{
+    return DynamicCast<WifiNetDevice>(w.mscm.GetDevices().Get(id))->GetPhy();
+}
+
+/// Makes a vehicle's radio receive nothing.
+void
+Deafen(CoordinationScenario& w, uint32_t id)
+{
+    Ptr<RateErrorModel> em = CreateObject<RateErrorModel>();
+    em->SetUnit(RateErrorModel::ERROR_UNIT_PACKET);
+    em->SetRate(1.0);
+    Phy(w, id)->SetPostReceptionErrorModel(em);
+}
+
+/// Counts messages by sender and type through the applications' Tx trace.
+struct TxLog
+{
+    std::map<std::pair<uint32_t, uint8_t>, uint32_t> count; //!< (sender, type) -> messages
+    std::vector<double> intentTimes;                        //!< Intents of vehicle 0
+
+    void Tx(uint32_t id, const MscmMessage& m, uint32_t)
+    {
+        ++count[{id, m.type}];
+        if (id == 0 && m.type == MscmMessage::INTENT)
+        {
+            intentTimes.push_back(m.timestamp);
+        }
+    }
+
+    void Connect(CoordinationScenario& w)
+    {
+        for (uint32_t k = 0; k < w.apps.GetN(); ++k)
+        {
+            w.App(k)->TraceConnectWithoutContext("Tx", MakeCallback(&TxLog::Tx, this));
+        }
+    }
+};
+
+} // namespace
+
+/**
+ * \ingroup intent-sharing-tests
+ * \brief Coordinations over real 802.11p devices.
+ */
+class MscmOverWaveTestCase : public TestCase
+{
+  public:
+    MscmOverWaveTestCase()
+        : TestCase("802.11p: success, RV out of range, busy RV, timeout, changed maneuver")
+    {
+    }
+
+  private:
+    void DoRun() override
+    {
+        // Success over the radio: the messages cross the channel, the RV yields, the HV merges.
+        {
+            CoordinationScenario w;
+            auto [hv, rv] = Reference(w);
+            w.Build("wave");
+            w.RunUntilEnded(1);
+            NS_TEST_ASSERT_MSG_EQ(w.ended.size(), 1u, "ended");
+            if (w.ended.empty())
+            {
+                return;
+            }
+            const CoordinationRecord& r = w.ended[0];
+            NS_TEST_ASSERT_MSG_EQ(r.hv, hv, "HV");
+            NS_TEST_ASSERT_MSG_EQ(r.outcome, CoordinationRecord::SUCCESSFUL, "successful");
+            NS_TEST_ASSERT_MSG_GT(r.responses, 0u, "the Response crossed the channel");
+            NS_TEST_ASSERT_MSG_GT(r.agreedTime, r.triggerTime, "after a channel delay");
+            NS_TEST_ASSERT_MSG_LT(r.agreedTime, r.triggerTime + 0.05, "within milliseconds");
+            NS_TEST_ASSERT_MSG_EQ(w.State().GetLane(hv), 1u, "merged");
+            NS_TEST_ASSERT_MSG_EQ(w.State().GetProfile(rv).active, false, "RV released");
+            const MscmStatistics& st = w.controller->GetMessageStatistics();
+            NS_TEST_ASSERT_MSG_GT(st.types[MscmMessage::RESPONSE].received, 0u, "received");
+            NS_TEST_ASSERT_MSG_GT(st.types[MscmMessage::INTENT].received, 0u, "Intents too");
+            NS_TEST_ASSERT_MSG_EQ(st.malformed, 0u, "nothing malformed");
+        }
+        // An RV out of range: about 10 Requests, unsuccessful negotiation after 1 s.
+        {
+            CoordinationScenario w;
+            auto [hv, rv] = Reference(w);
+            w.Build("wave");
+            Deafen(w, rv);
+            w.RunUntilEnded(1);
+            NS_TEST_ASSERT_MSG_EQ(w.ended.size(), 1u, "ended");
+            if (w.ended.empty())
+            {
+                return;
+            }
+            const CoordinationRecord& r = w.ended[0];
+            NS_TEST_ASSERT_MSG_EQ(r.outcome, CoordinationRecord::UNSUCCESSFUL_NEGOTIATION, "");
+            NS_TEST_ASSERT_MSG_EQ(r.reason, CoordinationRecord::NO_RESPONSE, "no response");
+            NS_TEST_ASSERT_MSG_EQ_TOL(r.endTime - r.triggerTime, 1.0, 1e-9, "after 1 s");
+            NS_TEST_ASSERT_MSG_EQ(r.requests, 10u, "10 Requests");
+            NS_TEST_ASSERT_MSG_EQ(w.State().GetProfile(rv).active, false, "the RV never yielded");
+        }
+        // A busy RV: two HVs on both sides want the same RV.
+        {
+            CoordinationScenario w;
+            w.controller->SetAttribute("Directions", StringValue("both"));
+            w.controller->SetAttribute("Separation", DoubleValue(0.0));
+            w.Add(0, 1000.0, 30.0, 33.3);
+            w.Add(0, 1040.0, 24.0, 24.0);
+            uint32_t rv = w.Add(1, 990.0, 30.0, 33.3);
+            w.Add(2, 1000.0, 30.0, 33.3);
+            w.Add(2, 1065.0, 16.0, 16.0);
+            w.Build("wave");
+            w.State().SetFrozen(rv, true);
+            w.RunFor(10.0);
+            uint32_t busy = 0;
+            for (const CoordinationRecord& r : w.ended)
+            {
+                busy += r.reason == CoordinationRecord::RV_BUSY;
+            }
+            NS_TEST_ASSERT_MSG_GT(busy, 0u, "the second HV was refused over the air");
+        }
+        // A timeout: a frozen RV cannot yield.
+        {
+            CoordinationScenario w;
+            uint32_t hv = w.Add(0, 1000.0, 30.0, 33.3);
+            w.Add(0, 1035.0, 24.0, 24.0);
+            uint32_t rv = w.Add(1, 995.0, 24.0, 24.0);
+            w.Build("wave");
+            w.State().SetFrozen(rv, true);
+            w.RunUntilEnded(1);
+            NS_TEST_ASSERT_MSG_EQ(w.ended.size(), 1u, "ended");
+            if (!w.ended.empty())
+            {
+                NS_TEST_ASSERT_MSG_EQ(w.ended[0].reason, CoordinationRecord::TIMEOUT, "timeout");
+                NS_TEST_ASSERT_MSG_GT(w.ended[0].confirmations, 30u, "Confirmations throughout");
+            }
+            NS_TEST_ASSERT_MSG_EQ(w.State().GetLane(hv), 0u, "no lane change");
+        }
+        // The HV changes its maneuver: the RV hears the cancellation and stops yielding.
+        {
+            CoordinationScenario w;
+            uint32_t hv = w.Add(1, 1000.0, 30.0, 33.3);
+            w.Add(1, 1040.0, 24.0, 24.0);
+            uint32_t rv = w.Add(2, 990.0, 30.0, 33.3);
+            w.Add(0, 1002.0, 30.0, 30.0);
+            w.Build("wave");
+            w.RunUntilStarted(1);
+            w.RunFor(0.2);
+            NS_TEST_ASSERT_MSG_EQ(w.State().GetProfile(rv).active, true, "RV yields");
+            w.State().MoveToLane(hv, 0);
+            w.RunFor(0.15);
+            NS_TEST_ASSERT_MSG_EQ(w.ended.size(), 1u, "ended");
+            if (!w.ended.empty())
+            {
+                NS_TEST_ASSERT_MSG_EQ(w.ended[0].reason,
+                                      CoordinationRecord::CHANGED_LANES_ELSEWHERE,
+                                      "");
+            }
+            NS_TEST_ASSERT_MSG_EQ(w.State().GetProfile(rv).active, false, "cancellation heard");
+        }
+    }
+};
+
+/**
+ * \ingroup intent-sharing-tests
+ * \brief Losses, forgeries and silence over 802.11p.
+ */
+class MscmAdversityTestCase : public TestCase
+{
+  public:
+    MscmAdversityTestCase()
+        : TestCase("802.11p: lossy channel, forged Response, RV whose Confirmations stop")
+    {
+    }
+
+  private:
+    /// Vehicle 3 forges an acceptance for every Request it overhears.
+    void Forge(uint32_t id, const MscmMessage& m, uint32_t)
+    {
+        if (id != 3 || m.type != MscmMessage::REQUEST || !m_forger)
+        {
+            return;
+        }
+        MscmMessage r;
+        r.type = MscmMessage::RESPONSE;
+        r.timestamp = m.timestamp;
+        r.source = 3;
+        r.destinations = {m.source};
+        r.hasManeuver = true;
+        r.maneuverId = m.maneuverId;
+        r.maneuver = m.maneuver;
+        r.hasResponse = true;
+        r.accepted = true;
+        std::vector<uint8_t> bytes = MscmCodec::Encode(r);
+        m_forger->Send(Create<Packet>(bytes.data(), bytes.size()));
+        ++m_forged;
+    }
+
+    void DoRun() override
+    {
+        // A lossy channel (40 % of frames lost at every receiver): coordinations still end with
+        // a recorded outcome, some after repeated Requests, and the RVs are released.
+        {
+            uint32_t repeated = 0;
+            uint32_t ended = 0;
+            for (int64_t stream = 0; stream < 5; ++stream)
+            {
+                CoordinationScenario w;
+                auto [hv, rv] = Reference(w);
+                w.Build("wave");
+                for (uint32_t k = 0; k < w.apps.GetN(); ++k)
+                {
+                    Ptr<RateErrorModel> em = CreateObject<RateErrorModel>();
+                    em->SetUnit(RateErrorModel::ERROR_UNIT_PACKET);
+                    em->SetRate(0.4);
+                    em->AssignStreams(100 + 10 * stream + k);
+                    Phy(w, k)->SetPostReceptionErrorModel(em);
+                }
+                w.RunUntilEnded(1);
+                w.RunFor(1.0);
+                ended += w.ended.size();
+                for (const CoordinationRecord& r : w.ended)
+                {
+                    repeated += r.requests > 1;
+                }
+                NS_TEST_ASSERT_MSG_EQ(w.State().GetProfile(rv).active, false, "RV released");
+                NS_TEST_ASSERT_MSG_GT(
+                    w.controller->GetMessageStatistics().types[MscmMessage::REQUEST].sent,
+                    0u,
+                    "Requests sent");
+            }
+            NS_TEST_ASSERT_MSG_GT(ended, 4u, "every run ends its coordination");
+            NS_TEST_ASSERT_MSG_GT(repeated, 0u, "losses made the HV ask again");
+        }
+        // A forged Response from a third vehicle: the real RV is deaf, a neighbour accepts in
+        // its place; the HV must not execute.
+        {
+            CoordinationScenario w;
+            auto [hv, rv] = Reference(w);
+            w.Add(2, 1005.0, 30.0, 30.0); // vehicle 3, the forger
+            w.Build("wave");
+            Deafen(w, rv);
+            Ptr<Node> node = w.nodes.Get(3);
+            Ptr<NetDevice> dev = node->GetDevice(0);
+            m_forger = Socket::CreateSocket(node, PacketSocketFactory::GetTypeId());
+            PacketSocketAddress to;
+            to.SetSingleDevice(dev->GetIfIndex());
+            to.SetPhysicalAddress(dev->GetBroadcast());
+            to.SetProtocol(0x88dc);
+            m_forger->Bind();
+            m_forger->Connect(to);
+            w.App(3)->TraceConnectWithoutContext("Rx",
+                                                 MakeCallback(&MscmAdversityTestCase::Forge, this));
+            uint64_t wrongBefore = 0;
+            w.RunUntilEnded(1);
+            NS_TEST_ASSERT_MSG_GT(m_forged, 0u, "forgeries sent");
+            NS_TEST_ASSERT_MSG_EQ(w.ended.size(), 1u, "ended");
+            if (!w.ended.empty())
+            {
+                NS_TEST_ASSERT_MSG_EQ(w.ended[0].reason,
+                                      CoordinationRecord::NO_RESPONSE,
+                                      "the forged acceptance did not count");
+                NS_TEST_ASSERT_MSG_EQ(std::isnan(w.ended[0].agreedTime), true, "never agreed");
+            }
+            NS_TEST_ASSERT_MSG_GT(
+                w.controller->GetMessageStatistics().ignored[MscmStatistics::WRONG_SENDER],
+                wrongBefore,
+                "counted as wrong sender");
+            NS_TEST_ASSERT_MSG_EQ(w.State().GetDirectedLane(hv), -1, "never directed");
+            m_forger->Close();
+            m_forger = nullptr;
+        }
+        // Confirmations stop: the HV's radio falls silent after the agreement; the RV releases
+        // its profile on its own, about RvConfirmationTimeout after the HV's last message.
+        {
+            CoordinationScenario w;
+            uint32_t hv = w.Add(0, 1000.0, 30.0, 33.3);
+            w.Add(0, 1035.0, 24.0, 24.0);
+            uint32_t rv = w.Add(1, 995.0, 24.0, 24.0);
+            w.Build("wave");
+            w.State().SetFrozen(rv, true);
+            w.RunUntilStarted(1);
+            w.RunFor(0.3);
+            NS_TEST_ASSERT_MSG_EQ(w.State().GetProfile(rv).active, true, "RV yields");
+            Phy(w, hv)->SetTxPowerStart(-100.0);
+            Phy(w, hv)->SetTxPowerEnd(-100.0);
+            const double silent = Simulator::Now().GetSeconds();
+            double released = NAN;
+            for (int k = 0; k < 20 && std::isnan(released); ++k)
+            {
+                w.RunFor(0.1);
+                if (!w.State().GetProfile(rv).active)
+                {
+                    released = Simulator::Now().GetSeconds();
+                }
+            }
+            NS_TEST_ASSERT_MSG_EQ(std::isnan(released), false, "the RV released");
+            NS_TEST_ASSERT_MSG_GT(released - silent, 0.45, "not before the timeout");
+            NS_TEST_ASSERT_MSG_LT(released - silent, 0.75, "soon after it");
+            NS_TEST_ASSERT_MSG_EQ(w.App(hv)->GetAgent().GetHostState(),
+                                  MscmAgent::EXECUTION,
+                                  "the HV does not know");
+        }
+    }
+
+    Ptr<Socket> m_forger;  //!< the forging vehicle's socket
+    uint32_t m_forged = 0; //!< forged Responses sent
+};
+
+/**
+ * \ingroup intent-sharing-tests
+ * \brief Intents by the tracking-trajectories rule; the radio across the seam.
+ */
+class MscmIntentTestCase : public TestCase
+{
+  public:
+    MscmIntentTestCase()
+        : TestCase("tracking trajectories: one Intent per second at constant speed, more when "
+                   "braking; 20 m across the seam is 20 m")
+    {
+    }
+
+  private:
+    /// Received signal power per (receiver, sender) from the PHY's monitor trace.
+    void Sniff(std::string context,
+               Ptr<const Packet>,
+               uint16_t,
+               WifiTxVector,
+               MpduInfo,
+               SignalNoiseDbm signal,
+               uint16_t)
+    {
+        const auto node = std::stoul(context.substr(10, context.find('/', 10) - 10));
+        m_signal[node] = signal.signal;
+    }
+
+    void DoRun() override
+    {
+        // A lone car at its desired speed on a free road: exactly one Intent per second.
+        {
+            CoordinationScenario w;
+            w.Add(1, 1000.0, 30.0, 30.0);
+            w.Add(1, 3000.0, 30.0, 30.0);
+            w.Build("ideal");
+            TxLog log;
+            log.Connect(w);
+            w.RunFor(20.05);
+            NS_TEST_ASSERT_MSG_EQ(log.intentTimes.size(), 20u, "one per second");
+            for (size_t k = 1; k < log.intentTimes.size(); ++k)
+            {
+                NS_TEST_ASSERT_MSG_EQ_TOL(log.intentTimes[k] - log.intentTimes[k - 1],
+                                          1.0,
+                                          1e-9,
+                                          "exactly 1 s apart");
+            }
+        }
+        // A car whose driver brakes again and again, each time unforeseeably (-3 m/s^2 for
+        // 0.3 s every 0.6 s from 3 s on): an Intent after each braking, more than 1 per second.
+        {
+            CoordinationScenario w;
+            w.Add(1, 1100.0, 30.0, 30.0);
+            w.Add(1, 1000.0, 30.0, 30.0);
+            w.Build("ideal");
+            TxLog log;
+            log.Connect(w);
+            Ptr<HighwayTraffic> traffic = w.traffic;
+            for (double t = 3.0; t < 9.5; t += 0.6)
+            {
+                Simulator::Schedule(Seconds(t), [traffic, t]() {
+                    traffic->GetControlState().ImposeProfile(
+                        0,
+                        AccelerationProfile::DecelerateThenHold(t, -3.0, 0.3, t + 0.6));
+                });
+            }
+            w.RunFor(10.05);
+            size_t braking = 0;
+            for (double t : log.intentTimes)
+            {
+                braking += t > 3.0 && t < 9.5;
+            }
+            NS_TEST_ASSERT_MSG_GT(braking, 9u, "more than one Intent per second while braking");
+        }
+        // The seam: a pair 20 m apart across x = L receives at the power of a pair 20 m apart
+        // in the middle of the road.
+        {
+            CoordinationScenario w(5000.0, 1);
+            w.Add(1, 4990.0, 0.0, 0.0, 0, 2); // 0 and 1: across the seam
+            w.Add(1, 10.0, 0.0, 0.0, 0, 2);
+            w.Add(1, 2490.0, 0.0, 0.0, 0, 2); // 2 and 3: in the middle
+            w.Add(1, 2510.0, 0.0, 0.0, 0, 2);
+            w.Build("wave");
+            Config::Connect("/NodeList/*/DeviceList/*/$ns3::WifiNetDevice/Phy/MonitorSnifferRx",
+                            MakeCallback(&MscmIntentTestCase::Sniff, this));
+            w.RunFor(2.05);
+            NS_TEST_ASSERT_MSG_EQ(m_signal.size(), 4u, "every vehicle heard");
+            NS_TEST_ASSERT_MSG_EQ_TOL(m_signal[1], m_signal[3], 1e-9, "same power at 20 m");
+            NS_TEST_ASSERT_MSG_EQ_TOL(m_signal[0], m_signal[2], 1e-9, "both ways");
+            NS_TEST_ASSERT_MSG_GT(m_signal[1], -70.0, "a strong signal, not 4980 m away");
+        }
+    }
+
+    std::map<uint32_t, double> m_signal; //!< last signal [dBm] per receiving node
+};
+
+/**
+ * \ingroup intent-sharing-tests
+ * \brief The MSCM protocol with real 802.11p devices.
+ */
+class MscmProtocolTestSuite : public TestSuite
+{
+  public:
+    MscmProtocolTestSuite()
+        : TestSuite("intent-sharing-mscm-protocol", UNIT)
+    {
+        AddTestCase(new MscmOverWaveTestCase, TestCase::QUICK);
+        AddTestCase(new MscmAdversityTestCase, TestCase::QUICK);
+        AddTestCase(new MscmIntentTestCase, TestCase::QUICK);
+    }
+};
+
+static MscmProtocolTestSuite g_mscmProtocolTestSuite; //!< the suite
