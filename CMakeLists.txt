@@ -81,6 +81,7 @@ set(intent_sharing_test_sources
     test/coordination-test-suite.cc
     test/mscm-agent-test-suite.cc
     test/mscm-protocol-test-suite.cc
+    test/channel-comparison-test-suite.cc
     test/mscm-codec-checks.cc
     test/mscm-header-test-suite.cc
 )

@@ -112,6 +112,10 @@ MscmHelper::AssignStreams(ApplicationContainer apps, int64_t stream)
             used += app->AssignStreams(stream + used);
         }
     }
+    if (m_ideal)
+    {
+        used += m_ideal->AssignStreams(stream + used);
+    }
     if (m_wave && m_devices.GetN() > 0)
     {
         used += m_radio.AssignStreams(m_devices, stream + used);

@@ -120,8 +120,7 @@ class MscmHelper
     ObjectFactory m_appFactory;           //!< MscmApplication factory
     ObjectFactory m_idealFactory;         //!< IdealMscmChannel factory
     bool m_wave = false;                  //!< 802.11p or ideal
-    double m_txPower = 23.0;              //!< [dBm]
-    bool m_nakagami = false;              //!< fading
+    HighwayWifiHelper m_radio;            //!< the 802.11p set-up
     std::string m_pcapPrefix;             //!< pcap prefix, empty: none
     std::vector<uint32_t> m_pcapVehicles; //!< pcap vehicles, empty: all
     NetDeviceContainer m_devices;         //!< 802.11p devices

@@ -34,11 +34,17 @@ IdealMscmChannel::GetTypeId()
                           "Time from sending to reception",
                           TimeValue(Seconds(0)),
                           MakeTimeAccessor(&IdealMscmChannel::m_delay),
-                          MakeTimeChecker(Seconds(0)));
+                          MakeTimeChecker(Seconds(0)))
+            .AddAttribute("LossProbability",
+                          "Probability that a delivery is lost (independently per receiver)",
+                          DoubleValue(0.0),
+                          MakeDoubleAccessor(&IdealMscmChannel::m_loss),
+                          MakeDoubleChecker<double>(0.0, 1.0));
     return tid;
 }
 
 IdealMscmChannel::IdealMscmChannel()
+    : m_random(CreateObject<UniformRandomVariable>())
 {
     NS_LOG_FUNCTION(this);
 }
@@ -54,6 +60,13 @@ IdealMscmChannel::DoDispose()
     m_controller = nullptr;
     m_apps.clear();
     Object::DoDispose();
+}
+
+int64_t
+IdealMscmChannel::AssignStreams(int64_t stream)
+{
+    m_random->SetStream(stream);
+    return 1;
 }
 
 void
@@ -95,7 +108,8 @@ IdealMscmChannel::Deliver(uint32_t sender, CoordinationController::Decoded d)
 {
     for (uint32_t id = 0; id < m_apps.size(); ++id)
     {
-        if (id != sender && m_apps[id] && m_controller->Distance(sender, id) <= m_range)
+        if (id != sender && m_apps[id] && m_controller->Distance(sender, id) <= m_range &&
+            (m_loss <= 0.0 || m_random->GetValue() >= m_loss))
         {
             m_apps[id]->Deliver(d);
         }

@@ -9,6 +9,7 @@
 
 #include "ns3/nstime.h"
 #include "ns3/object.h"
+#include "ns3/random-variable-stream.h"
 
 #include <vector>
 
@@ -21,6 +22,8 @@ class MscmApplication;
  * \ingroup intent-sharing
  * \brief The ideal channel: every message reaches every vehicle within Range, without loss,
  * after Delay (zero by default: in the same instant, after the sender's current event).
+ * LossProbability (0 by default) drops each delivery independently, for studies of loss
+ * without a radio.
  *
  * The reference the 802.11p radio is compared with, and the fast path for studies of
  * prediction alone: messages are shared as decoded objects, never serialized. Distances are
@@ -37,6 +40,12 @@ class IdealMscmChannel : public Object
 
     IdealMscmChannel();
     ~IdealMscmChannel() override;
+
+    /**
+     * \param stream first random stream (for LossProbability)
+     * \return the number of streams used
+     */
+    int64_t AssignStreams(int64_t stream);
 
     /// \param controller the run's controller (positions of the vehicles)
     void SetController(Ptr<CoordinationController> controller);
@@ -65,6 +74,8 @@ class IdealMscmChannel : public Object
     std::vector<Ptr<MscmApplication>> m_apps; //!< receivers, by vehicle identifier
     double m_range;                           //!< reach [m]
     Time m_delay;                             //!< delivery delay
+    double m_loss;                            //!< loss probability per delivery
+    Ptr<UniformRandomVariable> m_random;      //!< losses
 };
 
 } // namespace ns3

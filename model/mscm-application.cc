@@ -205,7 +205,8 @@ MscmApplication::Setup(Ptr<CoordinationController> controller,
     c.rvDecelerationDuration = tc.rvDecelerationDuration;
     c.separation = controller->GetSeparation();
     c.heardLifetime = m_heardLifetime.GetSeconds();
-    m_agent = std::make_unique<MscmAgent>(vehicle, m_traffic->GetRoad(), c, *this);
+    MscmAgent::Actions& actions = *this;
+    m_agent = std::make_unique<MscmAgent>(vehicle, m_traffic->GetRoad(), c, actions);
     controller->AddApplication(vehicle, this);
 }
 

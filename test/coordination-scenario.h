@@ -111,22 +111,36 @@ class CoordinationScenario
         Simulator::Run();
     }
 
-    /// \brief Runs one traffic step at a time until n coordinations started (at most maxSteps).
+    /**
+     * \brief Lets the messages of the last step arrive (the ideal channel delivers after the
+     * current event, the radio after the transmit jitter and the airtime), without another
+     * traffic step.
+     */
+    void Settle()
+    {
+        RunFor(0.02);
+    }
+
+    /// \brief Runs one traffic step at a time until n coordinations started (at most maxSteps),
+    /// then lets the messages of that step arrive.
     void RunUntilStarted(size_t n, int maxSteps = 100)
     {
         for (int k = 0; k < maxSteps && started.size() < n; ++k)
         {
             RunFor(0.1);
         }
+        Settle();
     }
 
-    /// \brief Runs one traffic step at a time until n coordinations ended (at most maxSteps).
+    /// \brief Runs one traffic step at a time until n coordinations ended (at most maxSteps),
+    /// then lets the messages of that step arrive.
     void RunUntilEnded(size_t n, int maxSteps = 200)
     {
         for (int k = 0; k < maxSteps && ended.size() < n; ++k)
         {
             RunFor(0.1);
         }
+        Settle();
     }
 
     /// \return the traffic state

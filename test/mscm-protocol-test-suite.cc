@@ -5,6 +5,7 @@
 #include "coordination-scenario.h"
 
 #include "ns3/boolean.h"
+#include "ns3/config.h"
 #include "ns3/double.h"
 #include "ns3/error-model.h"
 #include "ns3/mscm-codec.h"
@@ -234,11 +235,12 @@ class MscmAdversityTestCase : public TestCase
 
     void DoRun() override
     {
-        // A lossy channel (40 % of frames lost at every receiver): coordinations still end with
-        // a recorded outcome, some after repeated Requests, and the RVs are released.
+        // A lossy channel (40 % of frames lost at every receiver): the HV asks again and
+        // again, every coordination ends with a recorded outcome, and once none is active the
+        // RV does not yield any more.
         {
             uint32_t repeated = 0;
-            uint32_t ended = 0;
+            uint32_t successful = 0;
             for (int64_t stream = 0; stream < 5; ++stream)
             {
                 CoordinationScenario w;
@@ -252,20 +254,20 @@ class MscmAdversityTestCase : public TestCase
                     em->AssignStreams(100 + 10 * stream + k);
                     Phy(w, k)->SetPostReceptionErrorModel(em);
                 }
-                w.RunUntilEnded(1);
-                w.RunFor(1.0);
-                ended += w.ended.size();
+                w.RunFor(15.0);
+                NS_TEST_ASSERT_MSG_EQ(w.controller->GetActive().empty(), true, "all ended");
+                NS_TEST_ASSERT_MSG_EQ(w.started.size(), w.ended.size(), "every outcome recorded");
                 for (const CoordinationRecord& r : w.ended)
                 {
                     repeated += r.requests > 1;
+                    successful += r.outcome == CoordinationRecord::SUCCESSFUL;
                 }
-                NS_TEST_ASSERT_MSG_EQ(w.State().GetProfile(rv).active, false, "RV released");
-                NS_TEST_ASSERT_MSG_GT(
-                    w.controller->GetMessageStatistics().types[MscmMessage::REQUEST].sent,
-                    0u,
-                    "Requests sent");
+                NS_TEST_ASSERT_MSG_EQ(w.State().GetProfile(rv).active,
+                                      false,
+                                      "RV released (stream " << stream << ")");
+                NS_TEST_ASSERT_MSG_EQ(w.App(rv)->GetAgent().IsBusy(), false, "RV free");
             }
-            NS_TEST_ASSERT_MSG_GT(ended, 4u, "every run ends its coordination");
+            NS_TEST_ASSERT_MSG_GT(successful, 2u, "coordinations still succeed");
             NS_TEST_ASSERT_MSG_GT(repeated, 0u, "losses made the HV ask again");
         }
         // A forged Response from a third vehicle: the real RV is deaf, a neighbour accepts in
