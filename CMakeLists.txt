@@ -27,7 +27,13 @@ set(intent_sharing_sources
     model/coordination-manager.cc
     model/coordination-controller.cc
     model/mscm-message.cc
+    model/periodic-propagation-loss-model.cc
+    model/periodic-propagation-delay-model.cc
+    model/highway-wifi-channel.cc
+    model/highway-wifi-phy.cc
     helper/highway-traffic-helper.cc
+    helper/highway-wifi-phy-helper.cc
+    helper/highway-wifi-helper.cc
 )
 
 set(intent_sharing_headers
@@ -54,7 +60,13 @@ set(intent_sharing_headers
     model/coordination-controller.h
     model/mscm-message.h
     model/mscm-statistics.h
+    model/periodic-propagation-loss-model.h
+    model/periodic-propagation-delay-model.h
+    model/highway-wifi-channel.h
+    model/highway-wifi-phy.h
     helper/highway-traffic-helper.h
+    helper/highway-wifi-phy-helper.h
+    helper/highway-wifi-helper.h
 )
 
 set(intent_sharing_test_sources
@@ -67,6 +79,7 @@ set(intent_sharing_test_sources
     test/predictor-test-suite.cc
     test/trigger-test-suite.cc
     test/coordination-test-suite.cc
+    test/radio-test-suite.cc
 )
 
 build_lib(
@@ -74,6 +87,9 @@ build_lib(
   SOURCE_FILES ${intent_sharing_sources}
   HEADER_FILES ${intent_sharing_headers}
   LIBRARIES_TO_LINK ${libwave}
+                    ${libwifi}
+                    ${libpropagation}
+                    ${libnetwork}
                     ${libstats}
                     ${libmobility}
                     ${libcore}

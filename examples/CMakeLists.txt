@@ -26,3 +26,14 @@ build_lib_example(
   LIBRARIES_TO_LINK ${libintent-sharing}
                     ${libcore}
 )
+
+build_lib_example(
+  NAME radio-benchmark
+  SOURCE_FILES radio-benchmark.cc
+  LIBRARIES_TO_LINK ${libintent-sharing}
+                    ${libwave}
+                    ${libwifi}
+                    ${libnetwork}
+                    ${libmobility}
+                    ${libcore}
+)

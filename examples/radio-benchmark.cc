@@ -1,0 +1,381 @@
+/*
+ * SPDX-License-Identifier: GPL-2.0-only
+ */
+
+/**
+ * \file
+ * \ingroup intent-sharing
+ * Benchmark of the 802.11p radio on the periodic highway: every vehicle broadcasts B-byte
+ * packets at R Hz through a PacketSocket; prints the wall seconds per simulated second, the
+ * signals the PHYs handled and the receptions, for the stock YansWifiChannel and the
+ * HighwayWifiChannel side by side, and their ratio. With --pdr it also prints the packet
+ * delivery ratio by distance.
+ *
+ *   ./ns3 --optimized run radio-benchmark --density=25 --length=5000 --rate=1 --channel=both
+ */
+
+#include "ns3/core-module.h"
+#include "ns3/highway-mobility-model.h"
+#include "ns3/highway-traffic-helper.h"
+#include "ns3/highway-wifi-channel.h"
+#include "ns3/highway-wifi-helper.h"
+#include "ns3/mobility-model.h"
+#include "ns3/network-module.h"
+#include "ns3/periodic-propagation-loss-model.h"
+#include "ns3/wifi-net-device.h"
+#include "ns3/wifi-phy.h"
+
+#include <chrono>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <vector>
+
+using namespace ns3;
+
+namespace
+{
+
+/// Ethertype of the benchmark broadcasts (local experimental).
+const uint16_t PROTOCOL = 0x88b5;
+
+/// Program options.
+struct Parameters
+{
+    double density = 25.0;         //!< vehicles per km per lane
+    double length = 5000.0;        //!< road length [m]
+    double rate = 1.0;             //!< broadcasts per second per vehicle
+    uint32_t size = 200;           //!< payload bytes
+    double seconds = 10.0;         //!< simulated seconds
+    std::string channel = "both";  //!< stock, highway or both
+    double txPower = 23.0;         //!< transmit power [dBm]
+    double rxSensitivity = -101.0; //!< RxSensitivity [dBm]
+    double floor = -1000.0;        //!< InterferenceFloor [dBm]
+    bool nakagami = false;         //!< Nakagami fading
+    bool pdr = false;              //!< packet delivery ratio by distance
+    double binWidth = 100.0;       //!< PDR bin width [m]
+    double maxDistance = 1000.0;   //!< PDR up to this distance [m]
+
+    /// \return an error message, empty if the parameters are valid
+    std::string Validate() const
+    {
+        std::ostringstream e;
+        if (channel != "stock" && channel != "highway" && channel != "both")
+        {
+            e << "--channel must be stock, highway or both (got '" << channel << "')";
+        }
+        else if (!(density > 0) || !(length > 0) || !(rate > 0) || !(seconds > 0))
+        {
+            e << "--density, --length, --rate and --seconds must be > 0";
+        }
+        else if (size == 0 || size > 2304)
+        {
+            e << "--size must be in 1..2304 bytes";
+        }
+        else if (!(binWidth > 0) || !(maxDistance > 0))
+        {
+            e << "--binWidth and --maxDistance must be > 0";
+        }
+        return e.str();
+    }
+};
+
+/// What one run measured.
+struct Result
+{
+    uint32_t nodes = 0;              //!< vehicles
+    double setupSeconds = 0;         //!< wall time to build the scenario
+    double runSeconds = 0;           //!< wall time of Simulator::Run
+    uint64_t sent = 0;               //!< broadcasts sent by sockets
+    uint64_t phyRxEnd = 0;           //!< frames decoded by PHYs
+    uint64_t phyRxDrop = 0;          //!< signals dropped by PHYs (all reasons)
+    uint64_t received = 0;           //!< packets received by sockets
+    uint64_t candidates = 0;         //!< highway channel: candidate pairs evaluated
+    uint64_t channelSignals = 0;     //!< highway channel: signals scheduled
+    std::vector<uint64_t> eligible;  //!< PDR: pairs per distance bin at send time
+    std::vector<uint64_t> delivered; //!< PDR: receptions per distance bin
+};
+
+/// Per-run state the callbacks reach.
+struct Run
+{
+    const Parameters* p = nullptr;            //!< parameters
+    Result* r = nullptr;                      //!< result
+    std::vector<Ptr<MobilityModel>> mobility; //!< per node
+    std::map<Mac48Address, uint32_t> nodeOf;  //!< MAC -> node index
+
+    /// \return the bin of the minimum-image distance between nodes a and b, or -1
+    int Bin(uint32_t a, uint32_t b) const
+    {
+        Vector pa = mobility[a]->GetPosition();
+        Vector pb =
+            PeriodicPropagationLossModel::MinimumImage(pa, mobility[b]->GetPosition(), p->length);
+        double d = CalculateDistance(pa, pb);
+        return d < p->maxDistance ? static_cast<int>(d / p->binWidth) : -1;
+    }
+
+    void Send(Ptr<Socket> socket, uint32_t node)
+    {
+        socket->Send(Create<Packet>(p->size));
+        ++r->sent;
+        if (p->pdr)
+        {
+            for (uint32_t j = 0; j < mobility.size(); ++j)
+            {
+                int b = j == node ? -1 : Bin(node, j);
+                if (b >= 0)
+                {
+                    ++r->eligible[b];
+                }
+            }
+        }
+        Simulator::Schedule(Seconds(1.0 / p->rate), &Run::Send, this, socket, node);
+    }
+
+    void Receive(uint32_t node, Ptr<Socket> socket)
+    {
+        Address from;
+        while (Ptr<Packet> packet = socket->RecvFrom(from))
+        {
+            ++r->received;
+            if (p->pdr)
+            {
+                auto it = nodeOf.find(Mac48Address::ConvertFrom(
+                    PacketSocketAddress::ConvertFrom(from).GetPhysicalAddress()));
+                int b = it == nodeOf.end() ? -1 : Bin(it->second, node);
+                if (b >= 0)
+                {
+                    ++r->delivered[b];
+                }
+            }
+        }
+    }
+
+    void RxEnd(Ptr<const Packet>)
+    {
+        ++r->phyRxEnd;
+    }
+
+    void RxDrop(Ptr<const Packet>, WifiPhyRxfailureReason)
+    {
+        ++r->phyRxDrop;
+    }
+};
+
+/// \return seconds of wall time since t0
+double
+Since(std::chrono::steady_clock::time_point t0)
+{
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/**
+ * \brief Builds and runs the scenario on one channel kind.
+ * \param p parameters
+ * \param kind "stock" or "highway"
+ * \param[out] r the result
+ * \return false if the traffic could not be built (reported)
+ */
+bool
+RunOne(const Parameters& p, const std::string& kind, Result& r)
+{
+    auto t0 = std::chrono::steady_clock::now();
+    HighwayTrafficHelper traffics;
+    traffics.SetTrafficAttribute("Density", DoubleValue(p.density));
+    traffics.SetTrafficAttribute("RoadLength", DoubleValue(p.length));
+    Ptr<HighwayTraffic> traffic = traffics.CreateOrReport("radio-benchmark", 0);
+    if (!traffic)
+    {
+        return false;
+    }
+    NodeContainer nodes = traffics.Install(traffic);
+    r.nodes = nodes.GetN();
+    r.eligible.assign(static_cast<std::size_t>(std::ceil(p.maxDistance / p.binWidth)), 0);
+    r.delivered = r.eligible;
+
+    HighwayWifiHelper wifi;
+    wifi.SetChannelKind(kind);
+    wifi.SetRoadLength(p.length);
+    wifi.SetTxPower(p.txPower);
+    wifi.SetRxSensitivity(p.rxSensitivity);
+    wifi.SetInterferenceFloor(p.floor);
+    wifi.SetNakagami(p.nakagami);
+    NetDeviceContainer devices = wifi.Install(nodes);
+    wifi.AssignStreams(devices, 1000);
+    PacketSocketHelper sockets;
+    sockets.Install(nodes);
+
+    Run run;
+    run.p = &p;
+    run.r = &r;
+    Ptr<UniformRandomVariable> phase = CreateObject<UniformRandomVariable>();
+    phase->SetStream(999);
+    for (uint32_t i = 0; i < nodes.GetN(); ++i)
+    {
+        Ptr<WifiNetDevice> dev = DynamicCast<WifiNetDevice>(devices.Get(i));
+        run.mobility.push_back(nodes.Get(i)->GetObject<MobilityModel>());
+        run.nodeOf[Mac48Address::ConvertFrom(dev->GetAddress())] = i;
+        dev->GetPhy()->TraceConnectWithoutContext("PhyRxEnd", MakeCallback(&Run::RxEnd, &run));
+        dev->GetPhy()->TraceConnectWithoutContext("PhyRxDrop", MakeCallback(&Run::RxDrop, &run));
+        Ptr<Socket> socket = Socket::CreateSocket(nodes.Get(i), PacketSocketFactory::GetTypeId());
+        PacketSocketAddress local;
+        local.SetSingleDevice(dev->GetIfIndex());
+        local.SetProtocol(PROTOCOL);
+        socket->Bind(local);
+        PacketSocketAddress remote = local;
+        remote.SetPhysicalAddress(dev->GetBroadcast());
+        socket->Connect(remote);
+        socket->SetRecvCallback(MakeCallback(&Run::Receive, &run).Bind(i));
+        Simulator::Schedule(Seconds(phase->GetValue(0.0, 1.0 / p.rate)),
+                            &Run::Send,
+                            &run,
+                            socket,
+                            i);
+    }
+    traffic->Start();
+    Simulator::Stop(Seconds(p.seconds));
+    r.setupSeconds = Since(t0);
+    auto t1 = std::chrono::steady_clock::now();
+    Simulator::Run();
+    r.runSeconds = Since(t1);
+    if (Ptr<HighwayWifiChannel> ch = DynamicCast<HighwayWifiChannel>(wifi.GetChannel()))
+    {
+        r.candidates = ch->GetCandidates();
+        r.channelSignals = ch->GetSignals();
+    }
+    Simulator::Destroy();
+    return true;
+}
+
+} // namespace
+
+int
+main(int argc, char* argv[])
+{
+    Parameters p;
+    CommandLine cmd(__FILE__);
+    cmd.AddValue("density", "vehicles per km per lane (6 lanes)", p.density);
+    cmd.AddValue("length", "road length [m]", p.length);
+    cmd.AddValue("rate", "broadcasts per second per vehicle [Hz]", p.rate);
+    cmd.AddValue("size", "payload bytes per broadcast", p.size);
+    cmd.AddValue("seconds", "simulated seconds", p.seconds);
+    cmd.AddValue("channel", "stock, highway or both", p.channel);
+    cmd.AddValue("txPower", "transmit power [dBm]", p.txPower);
+    cmd.AddValue("rxSensitivity", "PHY RxSensitivity (for 20 MHz) [dBm]", p.rxSensitivity);
+    cmd.AddValue("floor", "highway channel InterferenceFloor [dBm] (-1000: none)", p.floor);
+    cmd.AddValue("nakagami", "Nakagami fading on top of two-ray", p.nakagami);
+    cmd.AddValue("pdr", "measure the packet delivery ratio by distance", p.pdr);
+    cmd.AddValue("binWidth", "PDR distance bin [m]", p.binWidth);
+    cmd.AddValue("maxDistance", "PDR up to this distance [m]", p.maxDistance);
+    cmd.Parse(argc, argv);
+    std::string error = p.Validate();
+    if (!error.empty())
+    {
+        std::cerr << "radio-benchmark: " << error << std::endl;
+        return 1;
+    }
+
+    std::vector<std::string> kinds;
+    if (p.channel != "highway")
+    {
+        kinds.emplace_back("stock");
+    }
+    if (p.channel != "stock")
+    {
+        kinds.emplace_back("highway");
+    }
+    std::vector<Result> results(kinds.size());
+    for (std::size_t k = 0; k < kinds.size(); ++k)
+    {
+        if (!RunOne(p, kinds[k], results[k]))
+        {
+            return 1;
+        }
+    }
+
+    std::cout << "radio-benchmark: density " << p.density << " veh/km/lane, road " << p.length
+              << " m, " << results[0].nodes << " nodes, " << p.rate << " Hz, " << p.size << " B, "
+              << p.seconds << " s simulated, tx " << p.txPower << " dBm, RxSensitivity "
+              << p.rxSensitivity << " dBm, floor " << p.floor << " dBm"
+              << (p.nakagami ? ", Nakagami" : "") << "\n";
+    std::cout << std::left << std::setw(34) << "";
+    for (const auto& k : kinds)
+    {
+        std::cout << std::right << std::setw(14) << k;
+    }
+    std::cout << "\n";
+    auto row = [&](const std::string& name, auto get) {
+        std::cout << std::left << std::setw(34) << name;
+        for (const auto& r : results)
+        {
+            std::cout << std::right << std::setw(14) << get(r);
+        }
+        std::cout << "\n";
+    };
+    std::cout << std::fixed;
+    row("wall s per simulated s", [&](const Result& r) {
+        std::ostringstream s;
+        s << std::fixed << std::setprecision(4) << r.runSeconds / p.seconds;
+        return s.str();
+    });
+    row("set-up wall s", [](const Result& r) {
+        std::ostringstream s;
+        s << std::fixed << std::setprecision(2) << r.setupSeconds;
+        return s.str();
+    });
+    row("broadcasts sent", [](const Result& r) { return r.sent; });
+    row("signals handled by PHYs", [](const Result& r) { return r.phyRxEnd + r.phyRxDrop; });
+    row("  per broadcast", [](const Result& r) {
+        std::ostringstream s;
+        s << std::fixed << std::setprecision(1)
+          << static_cast<double>(r.phyRxEnd + r.phyRxDrop) / std::max<uint64_t>(r.sent, 1);
+        return s.str();
+    });
+    row("frames decoded (PhyRxEnd)", [](const Result& r) { return r.phyRxEnd; });
+    row("socket receptions", [](const Result& r) { return r.received; });
+    row("  per broadcast", [](const Result& r) {
+        std::ostringstream s;
+        s << std::fixed << std::setprecision(1)
+          << static_cast<double>(r.received) / std::max<uint64_t>(r.sent, 1);
+        return s.str();
+    });
+    if (p.channel != "stock")
+    {
+        const Result& h = results.back();
+        std::cout << "highway channel: " << h.candidates << " candidate pairs evaluated ("
+                  << std::setprecision(1)
+                  << static_cast<double>(h.candidates) / std::max<uint64_t>(h.sent, 1)
+                  << " per broadcast, stock: " << h.nodes - 1 << "), " << h.channelSignals
+                  << " signals scheduled\n";
+    }
+    if (kinds.size() == 2)
+    {
+        std::cout << "stock / highway wall-time ratio: " << std::setprecision(2)
+                  << results[0].runSeconds / results[1].runSeconds << "\n";
+    }
+    if (p.pdr)
+    {
+        std::cout << "packet delivery ratio by distance [m]:\n"
+                  << std::left << std::setw(14) << "distance";
+        for (const auto& k : kinds)
+        {
+            std::cout << std::right << std::setw(14) << k;
+        }
+        std::cout << "\n";
+        for (std::size_t b = 0; b < results[0].eligible.size(); ++b)
+        {
+            std::ostringstream bin;
+            bin << b * p.binWidth << "-" << (b + 1) * p.binWidth;
+            std::cout << std::left << std::setw(14) << bin.str();
+            for (const auto& r : results)
+            {
+                std::cout << std::right << std::setw(14) << std::setprecision(4)
+                          << (r.eligible[b] ? static_cast<double>(r.delivered[b]) / r.eligible[b]
+                                            : 0.0);
+            }
+            std::cout << "\n";
+        }
+    }
+    return 0;
+}

@@ -1,0 +1,211 @@
+/*
+ * SPDX-License-Identifier: GPL-2.0-only
+ */
+
+#include "highway-wifi-helper.h"
+
+#include "highway-wifi-phy-helper.h"
+
+#include "ns3/double.h"
+#include "ns3/highway-wifi-channel.h"
+#include "ns3/log.h"
+#include "ns3/periodic-propagation-delay-model.h"
+#include "ns3/periodic-propagation-loss-model.h"
+#include "ns3/pointer.h"
+#include "ns3/propagation-loss-model.h"
+#include "ns3/uinteger.h"
+#include "ns3/wave-mac-helper.h"
+#include "ns3/wifi-80211p-helper.h"
+#include "ns3/yans-wifi-channel.h"
+#include "ns3/yans-wifi-helper.h"
+
+namespace ns3
+{
+
+NS_LOG_COMPONENT_DEFINE("HighwayWifiHelper");
+
+HighwayWifiHelper::HighwayWifiHelper()
+    : m_kind("highway"),
+      m_length(5000.0),
+      m_txPower(23.0),
+      m_rxSensitivity(-101.0),
+      m_floor(-1000.0),
+      m_antennaHeight(1.5),
+      m_nakagami(false)
+{
+    m_channelFactory.SetTypeId("ns3::HighwayWifiChannel");
+}
+
+bool
+HighwayWifiHelper::IsChannelKind(const std::string& kind)
+{
+    return kind == "stock" || kind == "highway";
+}
+
+void
+HighwayWifiHelper::SetChannelKind(const std::string& kind)
+{
+    NS_ABORT_MSG_UNLESS(IsChannelKind(kind),
+                        "HighwayWifiHelper: channel '" << kind << "' is not one of stock, highway");
+    NS_ABORT_MSG_IF(m_channel, "HighwayWifiHelper: the channel exists already");
+    m_kind = kind;
+}
+
+std::string
+HighwayWifiHelper::GetChannelKind() const
+{
+    return m_kind;
+}
+
+void
+HighwayWifiHelper::SetRoadLength(double length)
+{
+    NS_ABORT_MSG_UNLESS(length > 0, "HighwayWifiHelper: road length must be positive");
+    m_length = length;
+}
+
+void
+HighwayWifiHelper::SetTxPower(double dbm)
+{
+    m_txPower = dbm;
+}
+
+void
+HighwayWifiHelper::SetRxSensitivity(double dbm)
+{
+    m_rxSensitivity = dbm;
+}
+
+void
+HighwayWifiHelper::SetInterferenceFloor(double dbm)
+{
+    m_floor = dbm;
+}
+
+void
+HighwayWifiHelper::SetAntennaHeight(double metres)
+{
+    NS_ABORT_MSG_UNLESS(metres > 0, "HighwayWifiHelper: antenna height must be positive");
+    m_antennaHeight = metres;
+}
+
+void
+HighwayWifiHelper::SetNakagami(bool enable)
+{
+    m_nakagami = enable;
+}
+
+void
+HighwayWifiHelper::SetPhyAttribute(const std::string& name, const AttributeValue& value)
+{
+    m_phyAttributes.emplace_back(name, value.Copy());
+}
+
+void
+HighwayWifiHelper::SetChannelAttribute(const std::string& name, const AttributeValue& value)
+{
+    m_channelFactory.Set(name, value);
+}
+
+void
+HighwayWifiHelper::CreateChannel()
+{
+    Ptr<TwoRayGroundPropagationLossModel> twoRay = CreateObject<TwoRayGroundPropagationLossModel>();
+    twoRay->SetFrequency(5.9e9);
+    twoRay->SetHeightAboveZ(m_antennaHeight);
+    m_loss = CreateObject<PeriodicPropagationLossModel>();
+    m_loss->SetAttribute("RoadLength", DoubleValue(m_length));
+    m_loss->SetAttribute("Deterministic", PointerValue(twoRay));
+    if (m_nakagami)
+    {
+        m_loss->SetAttribute("Fading", PointerValue(CreateObject<NakagamiPropagationLossModel>()));
+    }
+    m_delay = CreateObject<PeriodicPropagationDelayModel>();
+    m_delay->SetAttribute("RoadLength", DoubleValue(m_length));
+    if (m_kind == "stock")
+    {
+        if (m_floor > -1000.0)
+        {
+            NS_LOG_WARN("HighwayWifiHelper: the stock channel has no interference floor");
+        }
+        Ptr<YansWifiChannel> channel = CreateObject<YansWifiChannel>();
+        channel->SetPropagationLossModel(m_loss);
+        channel->SetPropagationDelayModel(m_delay);
+        m_channel = channel;
+    }
+    else
+    {
+        Ptr<HighwayWifiChannel> channel = m_channelFactory.Create<HighwayWifiChannel>();
+        channel->SetPropagationLossModel(m_loss);
+        channel->SetPropagationDelayModel(m_delay);
+        channel->SetAttribute("InterferenceFloor", DoubleValue(m_floor));
+        m_channel = channel;
+    }
+}
+
+NetDeviceContainer
+HighwayWifiHelper::Install(const NodeContainer& nodes)
+{
+    if (!m_channel)
+    {
+        CreateChannel();
+    }
+    Wifi80211pHelper wifi = Wifi80211pHelper::Default();
+    NqosWaveMacHelper mac = NqosWaveMacHelper::Default();
+    auto configure = [this](WifiPhyHelper& phy) {
+        phy.Set("TxPowerStart", DoubleValue(m_txPower));
+        phy.Set("TxPowerEnd", DoubleValue(m_txPower));
+        phy.Set("TxPowerLevels", UintegerValue(1));
+        phy.Set("RxSensitivity", DoubleValue(m_rxSensitivity));
+        for (const auto& attribute : m_phyAttributes)
+        {
+            phy.Set(attribute.first, *attribute.second);
+        }
+    };
+    if (m_kind == "stock")
+    {
+        YansWifiPhyHelper phy;
+        phy.SetChannel(DynamicCast<YansWifiChannel>(m_channel));
+        configure(phy);
+        return wifi.Install(phy, mac, nodes);
+    }
+    HighwayWifiPhyHelper phy;
+    phy.SetChannel(DynamicCast<HighwayWifiChannel>(m_channel));
+    configure(phy);
+    return wifi.Install(phy, mac, nodes);
+}
+
+void
+HighwayWifiHelper::EnablePcap(const std::string& prefix, const NetDeviceContainer& devices) const
+{
+    // Any WifiPhyHelper writes the capture of any wifi device; radiotap keeps the radio fields.
+    YansWifiPhyHelper pcap;
+    pcap.SetPcapDataLinkType(WifiPhyHelper::DLT_IEEE802_11_RADIO);
+    pcap.EnablePcap(prefix, devices, true);
+}
+
+int64_t
+HighwayWifiHelper::AssignStreams(const NetDeviceContainer& devices, int64_t stream) const
+{
+    WifiHelper wifi;
+    int64_t used = wifi.AssignStreams(devices, stream);
+    if (m_loss)
+    {
+        used += m_loss->AssignStreams(stream + used);
+    }
+    return used;
+}
+
+Ptr<Channel>
+HighwayWifiHelper::GetChannel() const
+{
+    return m_channel;
+}
+
+Ptr<PeriodicPropagationLossModel>
+HighwayWifiHelper::GetPropagationLoss() const
+{
+    return m_loss;
+}
+
+} // namespace ns3

@@ -1,0 +1,137 @@
+/*
+ * SPDX-License-Identifier: GPL-2.0-only
+ */
+
+#ifndef INTENT_SHARING_HIGHWAY_WIFI_HELPER_H
+#define INTENT_SHARING_HIGHWAY_WIFI_HELPER_H
+
+#include "ns3/channel.h"
+#include "ns3/net-device-container.h"
+#include "ns3/node-container.h"
+#include "ns3/object-factory.h"
+#include "ns3/periodic-propagation-loss-model.h"
+#include "ns3/propagation-delay-model.h"
+
+#include <string>
+
+namespace ns3
+{
+
+/**
+ * \ingroup intent-sharing
+ * \brief Installs single-channel 802.11p devices (Wifi80211pHelper, NqosWaveMacHelper: OCB,
+ * 10 MHz, 6 Mb/s) on vehicles of the periodic road, in one call.
+ *
+ * Both channels use the same periodic propagation (PeriodicPropagationLossModel: two-ray
+ * ground at 5.9 GHz on the minimum image, optional Nakagami fading; PeriodicPropagationDelayModel):
+ * "stock" connects YansWifiPhy devices to ns-3's YansWifiChannel (every transmission visits
+ * every PHY), "highway" connects HighwayWifiPhy devices to a HighwayWifiChannel (only the PHYs
+ * in range, with the InterferenceFloor). With the floor off (its default) both give the same
+ * receptions. All devices installed by one helper share one channel.
+ */
+class HighwayWifiHelper
+{
+  public:
+    HighwayWifiHelper();
+
+    /**
+     * \param kind a channel name
+     * \return true if kind is "stock" or "highway"
+     */
+    static bool IsChannelKind(const std::string& kind);
+
+    /**
+     * \param kind "stock" (YansWifiChannel) or "highway" (HighwayWifiChannel); anything else
+     * aborts with a message
+     */
+    void SetChannelKind(const std::string& kind);
+
+    /// \return the channel kind
+    std::string GetChannelKind() const;
+
+    /// \param length the period L of the road along x [m] (default 5000)
+    void SetRoadLength(double length);
+
+    /// \param dbm the transmit power [dBm] (default 23)
+    void SetTxPower(double dbm);
+
+    /// \param dbm the receivers' RxSensitivity, for 20 MHz as ns-3 defines it [dBm] (-101)
+    void SetRxSensitivity(double dbm);
+
+    /**
+     * \param dbm the highway channel's InterferenceFloor [dBm]; -1000 (the default) delivers
+     * everything above RxSensitivity, as the stock channel does. The stock channel has no floor.
+     */
+    void SetInterferenceFloor(double dbm);
+
+    /// \param metres antenna height above the node's z for the two-ray model (default 1.5)
+    void SetAntennaHeight(double metres);
+
+    /// \param enable Nakagami fading (ns-3 defaults) on top of two-ray (default false)
+    void SetNakagami(bool enable);
+
+    /**
+     * \brief Sets an attribute of every PHY (e.g. "CcaEdThreshold").
+     * \param name the attribute name
+     * \param value the value
+     */
+    void SetPhyAttribute(const std::string& name, const AttributeValue& value);
+
+    /**
+     * \brief Sets an attribute of the highway channel (e.g. "IndexMargin"); ignored by "stock".
+     * \param name the attribute name
+     * \param value the value
+     */
+    void SetChannelAttribute(const std::string& name, const AttributeValue& value);
+
+    /**
+     * \brief Installs one 802.11p device on each node; the first call creates the channel.
+     * \param nodes the nodes (each with a mobility model before the first transmission)
+     * \return the devices
+     */
+    NetDeviceContainer Install(const NodeContainer& nodes);
+
+    /**
+     * \brief Writes a pcap file per device with radiotap headers (Wireshark and tshark show
+     * 802.11 frames).
+     * \param prefix the file name prefix
+     * \param devices the devices to capture
+     */
+    void EnablePcap(const std::string& prefix, const NetDeviceContainer& devices) const;
+
+    /**
+     * \brief Fixes the random streams of the devices (PHY, MAC, station manager) and of the
+     * channel's loss model.
+     * \param devices the devices installed by this helper
+     * \param stream the first stream
+     * \return the number of streams used
+     */
+    int64_t AssignStreams(const NetDeviceContainer& devices, int64_t stream) const;
+
+    /// \return the channel (null before the first Install)
+    Ptr<Channel> GetChannel() const;
+
+    /// \return the propagation loss (null before the first Install)
+    Ptr<PeriodicPropagationLossModel> GetPropagationLoss() const;
+
+  private:
+    /// \brief Creates the propagation models and the channel.
+    void CreateChannel();
+
+    std::string m_kind;             //!< "stock" or "highway"
+    double m_length;                //!< road period [m]
+    double m_txPower;               //!< transmit power [dBm]
+    double m_rxSensitivity;         //!< RxSensitivity [dBm]
+    double m_floor;                 //!< interference floor [dBm]
+    double m_antennaHeight;         //!< antenna height [m]
+    bool m_nakagami;                //!< Nakagami fading
+    ObjectFactory m_channelFactory; //!< highway channel attributes
+    std::vector<std::pair<std::string, Ptr<AttributeValue>>> m_phyAttributes; //!< PHY attributes
+    Ptr<PeriodicPropagationLossModel> m_loss;                                 //!< propagation loss
+    Ptr<PropagationDelayModel> m_delay;                                       //!< propagation delay
+    Ptr<Channel> m_channel;                                                   //!< the channel
+};
+
+} // namespace ns3
+
+#endif /* INTENT_SHARING_HIGHWAY_WIFI_HELPER_H */

@@ -1,0 +1,413 @@
+/*
+ * SPDX-License-Identifier: GPL-2.0-only
+ */
+
+#include "highway-wifi-channel.h"
+
+#include "highway-wifi-phy.h"
+#include "periodic-propagation-delay-model.h"
+#include "periodic-propagation-loss-model.h"
+
+#include "ns3/double.h"
+#include "ns3/log.h"
+#include "ns3/mobility-model.h"
+#include "ns3/net-device.h"
+#include "ns3/node.h"
+#include "ns3/phy-entity.h"
+#include "ns3/pointer.h"
+#include "ns3/simulator.h"
+#include "ns3/string.h"
+#include "ns3/wifi-net-device.h"
+#include "ns3/wifi-ppdu.h"
+#include "ns3/wifi-utils.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace ns3
+{
+
+NS_LOG_COMPONENT_DEFINE("HighwayWifiChannel");
+
+NS_OBJECT_ENSURE_REGISTERED(HighwayWifiChannel);
+
+TypeId
+HighwayWifiChannel::GetTypeId()
+{
+    static TypeId tid =
+        TypeId("ns3::HighwayWifiChannel")
+            .SetParent<Channel>()
+            .SetGroupName("IntentSharing")
+            .AddConstructor<HighwayWifiChannel>()
+            .AddAttribute("PropagationLossModel",
+                          "The periodic propagation loss of the channel (its RoadLength is the "
+                          "period of the index)",
+                          StringValue("ns3::PeriodicPropagationLossModel"),
+                          MakePointerAccessor(&HighwayWifiChannel::SetPropagationLossModel,
+                                              &HighwayWifiChannel::GetPropagationLossModel),
+                          MakePointerChecker<PeriodicPropagationLossModel>())
+            .AddAttribute("PropagationDelayModel",
+                          "The propagation delay of the channel",
+                          StringValue("ns3::PeriodicPropagationDelayModel"),
+                          MakePointerAccessor(&HighwayWifiChannel::m_delay),
+                          MakePointerChecker<PropagationDelayModel>())
+            .AddAttribute("InterferenceFloor",
+                          "Signals whose receive power (after RxGain) is below this are not "
+                          "delivered at all, neither as frames nor as interference [dBm]; "
+                          "-1000 delivers everything the receiver's RxSensitivity lets through, "
+                          "as YansWifiChannel does",
+                          DoubleValue(-1000.0),
+                          MakeDoubleAccessor(&HighwayWifiChannel::m_floor),
+                          MakeDoubleChecker<double>())
+            .AddAttribute("FadingMargin",
+                          "When the loss has a random part, receivers whose deterministic power is "
+                          "up to this much below their threshold are still evaluated [dB]",
+                          DoubleValue(13.0),
+                          MakeDoubleAccessor(&HighwayWifiChannel::m_fadingMargin),
+                          MakeDoubleChecker<double>(0.0))
+            .AddAttribute("BucketWidth",
+                          "Width of the index buckets along x [m]",
+                          DoubleValue(100.0),
+                          MakeDoubleAccessor(&HighwayWifiChannel::m_bucketWidth),
+                          MakeDoubleChecker<double>(1.0))
+            .AddAttribute("IndexMargin",
+                          "Distance a node may move between index refreshes; added to the range "
+                          "of every search [m]",
+                          DoubleValue(50.0),
+                          MakeDoubleAccessor(&HighwayWifiChannel::m_margin),
+                          MakeDoubleChecker<double>(0.0))
+            .AddAttribute("MaxSpeed",
+                          "Upper bound of any node's speed; the index is refreshed when a node at "
+                          "this speed could have moved IndexMargin [m/s]",
+                          DoubleValue(70.0),
+                          MakeDoubleAccessor(&HighwayWifiChannel::m_maxSpeed),
+                          MakeDoubleChecker<double>(0.001))
+            .AddTraceSource("Signal",
+                            "A signal scheduled for reception: receiving PHY, PPDU, receive power "
+                            "before RxGain [dBm]",
+                            MakeTraceSourceAccessor(&HighwayWifiChannel::m_signalTrace),
+                            "ns3::HighwayWifiChannel::SignalTracedCallback");
+    return tid;
+}
+
+HighwayWifiChannel::HighwayWifiChannel()
+    : m_length(5000.0),
+      m_bucketWidth(100.0),
+      m_margin(50.0),
+      m_maxSpeed(70.0),
+      m_floor(-1000.0),
+      m_fadingMargin(13.0),
+      m_stale(true),
+      m_minThresholdDbm(0.0),
+      m_maxRxGain(0.0),
+      m_maxZ(0.0),
+      m_rangeTxPower(std::numeric_limits<double>::quiet_NaN()),
+      m_rangeThreshold(std::numeric_limits<double>::quiet_NaN()),
+      m_range(0.0),
+      m_transmissions(0),
+      m_candidatePairs(0),
+      m_signals(0),
+      m_refreshes(0)
+{
+    NS_LOG_FUNCTION(this);
+}
+
+HighwayWifiChannel::~HighwayWifiChannel()
+{
+    NS_LOG_FUNCTION(this);
+}
+
+void
+HighwayWifiChannel::DoDispose()
+{
+    for (auto& mobility : m_mobility)
+    {
+        if (mobility)
+        {
+            mobility->TraceDisconnectWithoutContext(
+                "CourseChange",
+                MakeCallback(&HighwayWifiChannel::NotifyCourseChange, this));
+        }
+    }
+    m_mobility.clear();
+    m_phys.clear();
+    m_buckets.clear();
+    m_loss = nullptr;
+    m_delay = nullptr;
+    Channel::DoDispose();
+}
+
+std::size_t
+HighwayWifiChannel::GetNDevices() const
+{
+    return m_phys.size();
+}
+
+Ptr<NetDevice>
+HighwayWifiChannel::GetDevice(std::size_t i) const
+{
+    return m_phys[i]->GetDevice();
+}
+
+void
+HighwayWifiChannel::Add(Ptr<HighwayWifiPhy> phy)
+{
+    NS_LOG_FUNCTION(this << phy);
+    m_phys.push_back(phy);
+    m_stale = true;
+}
+
+void
+HighwayWifiChannel::SetPropagationLossModel(Ptr<PeriodicPropagationLossModel> loss)
+{
+    m_loss = loss;
+    m_rangeTxPower = std::numeric_limits<double>::quiet_NaN();
+    m_stale = true;
+}
+
+void
+HighwayWifiChannel::SetPropagationDelayModel(Ptr<PropagationDelayModel> delay)
+{
+    m_delay = delay;
+}
+
+Ptr<PeriodicPropagationLossModel>
+HighwayWifiChannel::GetPropagationLossModel() const
+{
+    return m_loss;
+}
+
+int64_t
+HighwayWifiChannel::AssignStreams(int64_t stream)
+{
+    return m_loss->AssignStreams(stream);
+}
+
+uint64_t
+HighwayWifiChannel::GetTransmissions() const
+{
+    return m_transmissions;
+}
+
+uint64_t
+HighwayWifiChannel::GetCandidates() const
+{
+    return m_candidatePairs;
+}
+
+uint64_t
+HighwayWifiChannel::GetSignals() const
+{
+    return m_signals;
+}
+
+uint64_t
+HighwayWifiChannel::GetRefreshes() const
+{
+    return m_refreshes;
+}
+
+double
+HighwayWifiChannel::WrapX(double x) const
+{
+    double w = x - m_length * std::floor(x / m_length);
+    return w < m_length ? w : 0.0;
+}
+
+void
+HighwayWifiChannel::NotifyCourseChange(Ptr<const MobilityModel> mobility)
+{
+    m_stale = true;
+}
+
+void
+HighwayWifiChannel::RefreshIfStale()
+{
+    // A node at MaxSpeed moves IndexMargin in IndexMargin / MaxSpeed: until then the x stored
+    // at the last refresh is within the margin of the truth.
+    if (m_stale || (Simulator::Now() - m_refreshed).GetSeconds() * m_maxSpeed > m_margin)
+    {
+        Refresh();
+    }
+}
+
+void
+HighwayWifiChannel::Refresh()
+{
+    NS_LOG_FUNCTION(this);
+    NS_ABORT_MSG_IF(!m_loss, "HighwayWifiChannel: no PropagationLossModel");
+    NS_ABORT_MSG_IF(!m_delay, "HighwayWifiChannel: no PropagationDelayModel");
+    ++m_refreshes;
+    m_length = m_loss->GetRoadLength();
+    std::size_t nBuckets = static_cast<std::size_t>(std::ceil(m_length / m_bucketWidth));
+    if (m_buckets.size() != nBuckets)
+    {
+        m_buckets.assign(nBuckets, std::vector<uint32_t>());
+    }
+    for (auto& bucket : m_buckets)
+    {
+        bucket.clear();
+    }
+    std::size_t known = m_mobility.size();
+    m_mobility.resize(m_phys.size());
+    m_x.resize(m_phys.size());
+    m_minThresholdDbm = std::numeric_limits<double>::infinity();
+    m_maxRxGain = -std::numeric_limits<double>::infinity();
+    m_maxZ = -std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < m_phys.size(); ++i)
+    {
+        Ptr<MobilityModel> mobility = m_phys[i]->GetMobility();
+        NS_ABORT_MSG_IF(!mobility,
+                        "HighwayWifiChannel: a PHY has no mobility model (install mobility on "
+                        "the node before the first transmission)");
+        if (i >= known || mobility != m_mobility[i])
+        {
+            if (i < known && m_mobility[i])
+            {
+                m_mobility[i]->TraceDisconnectWithoutContext(
+                    "CourseChange",
+                    MakeCallback(&HighwayWifiChannel::NotifyCourseChange, this));
+            }
+            mobility->TraceConnectWithoutContext(
+                "CourseChange",
+                MakeCallback(&HighwayWifiChannel::NotifyCourseChange, this));
+            m_mobility[i] = mobility;
+        }
+        Vector position = mobility->GetPosition();
+        double speed = mobility->GetVelocity().GetLength();
+        NS_ABORT_MSG_IF(speed > m_maxSpeed,
+                        "HighwayWifiChannel: a node moves at "
+                            << speed << " m/s, above the MaxSpeed attribute (" << m_maxSpeed
+                            << " m/s); raise MaxSpeed");
+        m_x[i] = WrapX(position.x);
+        std::size_t b = std::min(static_cast<std::size_t>(m_x[i] / m_bucketWidth), nBuckets - 1);
+        m_buckets[b].push_back(static_cast<uint32_t>(i));
+        m_minThresholdDbm =
+            std::min(m_minThresholdDbm, m_phys[i]->GetRxSensitivity() - m_phys[i]->GetRxGain());
+        m_maxRxGain = std::max(m_maxRxGain, m_phys[i]->GetRxGain());
+        m_maxZ = std::max(m_maxZ, position.z);
+    }
+    // The thresholds or heights may have changed: the cached range is recomputed on demand.
+    m_rangeTxPower = std::numeric_limits<double>::quiet_NaN();
+    m_refreshed = Simulator::Now();
+    m_stale = false;
+}
+
+void
+HighwayWifiChannel::CollectCandidates(double x, double reach)
+{
+    m_candidates.clear();
+    std::size_t n = m_phys.size();
+    std::size_t nBuckets = m_buckets.size();
+    double lo = x - reach;
+    double hi = x + reach;
+    auto first = static_cast<int64_t>(std::floor(lo / m_bucketWidth));
+    auto last = static_cast<int64_t>(std::floor(hi / m_bucketWidth));
+    if (2.0 * reach >= m_length || last - first + 1 >= static_cast<int64_t>(nBuckets))
+    {
+        // The reach covers the whole ring: every PHY, already in order.
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            m_candidates.push_back(static_cast<uint32_t>(i));
+        }
+        return;
+    }
+    for (int64_t k = first; k <= last; ++k)
+    {
+        auto b = static_cast<std::size_t>(
+            ((k % static_cast<int64_t>(nBuckets)) + static_cast<int64_t>(nBuckets)) %
+            static_cast<int64_t>(nBuckets));
+        for (uint32_t i : m_buckets[b])
+        {
+            // Minimum-image distance along x from the stored position.
+            double dx = std::abs(m_x[i] - x);
+            dx = std::min(dx, m_length - dx);
+            if (dx <= reach)
+            {
+                m_candidates.push_back(i);
+            }
+        }
+    }
+    // YansWifiChannel visits the PHYs in the order they were added; equal-time events run in
+    // the order they were scheduled, so the same order gives the same simulation.
+    std::sort(m_candidates.begin(), m_candidates.end());
+}
+
+void
+HighwayWifiChannel::Send(Ptr<HighwayWifiPhy> sender, Ptr<const WifiPpdu> ppdu, double txPowerDbm)
+{
+    NS_LOG_FUNCTION(this << sender << ppdu << txPowerDbm);
+    Ptr<MobilityModel> senderMobility = sender->GetMobility();
+    NS_ASSERT(senderMobility);
+    RefreshIfStale();
+    ++m_transmissions;
+
+    uint16_t txWidth = ppdu->GetTransmissionChannelWidth();
+    double widthDb = RatioToDb(txWidth / 20.0);
+    // The lowest receive power (before RxGain) that any receiver would keep.
+    double threshold = std::max(m_minThresholdDbm + widthDb, m_floor - m_maxRxGain);
+    if (m_loss->GetFading())
+    {
+        threshold -= m_fadingMargin;
+    }
+    if (txPowerDbm != m_rangeTxPower || threshold != m_rangeThreshold)
+    {
+        m_range = m_loss->GetRange(txPowerDbm, threshold, m_maxZ, m_maxZ);
+        m_rangeTxPower = txPowerDbm;
+        m_rangeThreshold = threshold;
+    }
+    Vector senderPosition = senderMobility->GetPosition();
+    CollectCandidates(WrapX(senderPosition.x), m_range + m_margin);
+
+    uint16_t senderChannel = sender->GetChannelNumber();
+    for (uint32_t i : m_candidates)
+    {
+        const Ptr<HighwayWifiPhy>& phy = m_phys[i];
+        if (phy == sender)
+        {
+            continue;
+        }
+        // As YansWifiChannel: no inter-channel interference, no channel bonding.
+        if (phy->GetChannelNumber() != senderChannel)
+        {
+            continue;
+        }
+        ++m_candidatePairs;
+        const Ptr<MobilityModel>& receiverMobility = m_mobility[i];
+        Time delay = m_delay->GetDelay(senderMobility, receiverMobility);
+        double rxPowerDbm = m_loss->CalcRxPower(txPowerDbm, senderMobility, receiverMobility);
+        double rxGain = phy->GetRxGain();
+        // YansWifiChannel::Receive's test, done here so that a signal it would discard is
+        // never scheduled.
+        if ((rxPowerDbm + rxGain) < phy->GetRxSensitivity() + widthDb)
+        {
+            continue;
+        }
+        if (rxPowerDbm + rxGain < m_floor)
+        {
+            continue;
+        }
+        Ptr<WifiNetDevice> device = phy->GetDevice();
+        uint32_t dstNode = device ? device->GetNode()->GetId() : 0xffffffff;
+        ++m_signals;
+        m_signalTrace(phy, ppdu, rxPowerDbm);
+        Simulator::ScheduleWithContext(dstNode,
+                                       delay,
+                                       &HighwayWifiChannel::Receive,
+                                       phy,
+                                       ppdu,
+                                       rxPowerDbm);
+    }
+}
+
+void
+HighwayWifiChannel::Receive(Ptr<HighwayWifiPhy> phy, Ptr<const WifiPpdu> ppdu, double rxPowerDbm)
+{
+    NS_LOG_FUNCTION(phy << ppdu << rxPowerDbm);
+    RxPowerWattPerChannelBand rxPowerW;
+    rxPowerW.insert({std::make_pair(0, 0), DbmToW(rxPowerDbm + phy->GetRxGain())});
+    phy->StartReceivePreamble(ppdu, rxPowerW, ppdu->GetTxDuration());
+}
+
+} // namespace ns3

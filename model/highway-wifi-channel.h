@@ -1,0 +1,173 @@
+/*
+ * SPDX-License-Identifier: GPL-2.0-only
+ */
+
+#ifndef INTENT_SHARING_HIGHWAY_WIFI_CHANNEL_H
+#define INTENT_SHARING_HIGHWAY_WIFI_CHANNEL_H
+
+#include "ns3/channel.h"
+#include "ns3/nstime.h"
+#include "ns3/traced-callback.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace ns3
+{
+
+class HighwayWifiPhy;
+class MobilityModel;
+class PeriodicPropagationLossModel;
+class PropagationDelayModel;
+class WifiPpdu;
+
+/**
+ * \ingroup intent-sharing
+ * \brief A YANS-style wifi channel for the periodic road whose cost per transmission does not
+ * grow with the number of PHYs on the road.
+ *
+ * A transmission reaches only the PHYs it can physically affect. Candidates come from a spatial
+ * index: buckets of BucketWidth metres along x over the period L, filled with every PHY's x
+ * position and refreshed lazily, at a transmission, when a PHY may have moved more than
+ * IndexMargin since the last refresh (at MaxSpeed) or when a mobility model reported a course
+ * change. A transmission looks at the buckets within the range where the deterministic part of
+ * the loss (PeriodicPropagationLossModel::GetRange) stays at or above the lowest threshold of any
+ * receiver, plus IndexMargin; no receiver above its threshold can lie outside.
+ *
+ * For each candidate, in the order the PHYs were added (the order YansWifiChannel visits them),
+ * it does what YansWifiChannel::Send and YansWifiChannel::Receive do: delay, receive power,
+ * the receiver's sensitivity test (RxSensitivity scaled to the signal's width, after RxGain),
+ * and a reception event with the receiver's node as context. Signals that fail the test are not
+ * scheduled at all (stock schedules an event that returns at once). With a deterministic loss
+ * the receptions are therefore identical to YansWifiChannel's: same frames, same PHYs, same
+ * times, same random draws. InterferenceFloor additionally drops signals below a power that is
+ * not worth tracking as interference; FadingMargin widens the candidate range when the loss has
+ * a random part (a fade up more than the margin above the deterministic power is then missed).
+ */
+class HighwayWifiChannel : public Channel
+{
+  public:
+    /**
+     * \brief Get the type ID.
+     * \return the object TypeId
+     */
+    static TypeId GetTypeId();
+
+    HighwayWifiChannel();
+    ~HighwayWifiChannel() override;
+
+    std::size_t GetNDevices() const override;
+    Ptr<NetDevice> GetDevice(std::size_t i) const override;
+
+    /**
+     * \brief Adds a PHY to the channel.
+     * \param phy the PHY
+     */
+    void Add(Ptr<HighwayWifiPhy> phy);
+
+    /**
+     * \param loss the propagation loss (periodic: the index needs its deterministic range)
+     */
+    void SetPropagationLossModel(Ptr<PeriodicPropagationLossModel> loss);
+
+    /// \param delay the propagation delay model
+    void SetPropagationDelayModel(Ptr<PropagationDelayModel> delay);
+
+    /// \return the propagation loss model
+    Ptr<PeriodicPropagationLossModel> GetPropagationLossModel() const;
+
+    /**
+     * \brief Sends a PPDU to every PHY it can affect.
+     * \param sender the transmitting PHY
+     * \param ppdu the PPDU
+     * \param txPowerDbm the transmit power after the transmit gain [dBm]
+     */
+    void Send(Ptr<HighwayWifiPhy> sender, Ptr<const WifiPpdu> ppdu, double txPowerDbm);
+
+    /**
+     * \brief Assigns fixed random streams to the loss model.
+     * \param stream first stream index
+     * \return the number of streams used
+     */
+    int64_t AssignStreams(int64_t stream);
+
+    /// \return transmissions sent so far
+    uint64_t GetTransmissions() const;
+
+    /// \return (transmission, candidate PHY) pairs whose loss was evaluated so far
+    uint64_t GetCandidates() const;
+
+    /// \return signals scheduled for reception so far
+    uint64_t GetSignals() const;
+
+    /// \return index refreshes so far
+    uint64_t GetRefreshes() const;
+
+  protected:
+    void DoDispose() override;
+
+  private:
+    /**
+     * \brief Starts the reception of a signal at a PHY (what YansWifiChannel::Receive does once
+     * its sensitivity test has passed).
+     * \param phy the receiving PHY
+     * \param ppdu the PPDU
+     * \param rxPowerDbm the receive power before the receive gain [dBm]
+     */
+    static void Receive(Ptr<HighwayWifiPhy> phy, Ptr<const WifiPpdu> ppdu, double rxPowerDbm);
+
+    /// \brief Rebuilds the buckets from the mobility models if they may be stale.
+    void RefreshIfStale();
+
+    /// \brief Rebuilds the buckets from the mobility models.
+    void Refresh();
+
+    /// \brief Marks the index stale (a course change).
+    void NotifyCourseChange(Ptr<const MobilityModel> mobility);
+
+    /**
+     * \brief Fills m_candidates with the indices of the PHYs within reach of x, ascending.
+     * \param x the transmitter's x [m]
+     * \param reach the horizontal reach [m]
+     */
+    void CollectCandidates(double x, double reach);
+
+    /**
+     * \param x a coordinate [m]
+     * \return x wrapped into [0, L)
+     */
+    double WrapX(double x) const;
+
+    std::vector<Ptr<HighwayWifiPhy>> m_phys;      //!< PHYs, in the order they were added
+    std::vector<Ptr<MobilityModel>> m_mobility;   //!< their mobility models (at refresh)
+    std::vector<double> m_x;                      //!< their wrapped x (at refresh) [m]
+    std::vector<std::vector<uint32_t>> m_buckets; //!< PHY indices by bucket along x
+    std::vector<uint32_t> m_candidates;           //!< scratch: candidates of one transmission
+    Ptr<PeriodicPropagationLossModel> m_loss;     //!< propagation loss
+    Ptr<PropagationDelayModel> m_delay;           //!< propagation delay
+    double m_length;                              //!< period L along x [m]
+    double m_bucketWidth;                         //!< bucket width [m]
+    double m_margin;                              //!< index margin [m]
+    double m_maxSpeed;                            //!< speed bound [m/s]
+    double m_floor;                               //!< interference floor [dBm]
+    double m_fadingMargin;                        //!< fading margin [dB]
+    bool m_stale;                                 //!< index must be rebuilt
+    Time m_refreshed;                             //!< time of the last refresh
+    double m_minThresholdDbm;                     //!< min over PHYs of RxSensitivity - RxGain
+    double m_maxRxGain;                           //!< max over PHYs of RxGain [dB]
+    double m_maxZ;                                //!< highest node z at refresh [m]
+    double m_rangeTxPower;                        //!< cache key: transmit power [dBm]
+    double m_rangeThreshold;                      //!< cache key: threshold [dBm]
+    double m_range;                               //!< cached range [m]
+    uint64_t m_transmissions;                     //!< transmissions sent
+    uint64_t m_candidatePairs;                    //!< candidate pairs evaluated
+    uint64_t m_signals;                           //!< signals scheduled
+    uint64_t m_refreshes;                         //!< index refreshes
+
+    /// Fired for every signal scheduled: receiving PHY, PPDU, receive power before RxGain [dBm]
+    TracedCallback<Ptr<const HighwayWifiPhy>, Ptr<const WifiPpdu>, double> m_signalTrace;
+};
+
+} // namespace ns3
+
+#endif /* INTENT_SHARING_HIGHWAY_WIFI_CHANNEL_H */

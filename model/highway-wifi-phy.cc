@@ -1,0 +1,69 @@
+/*
+ * SPDX-License-Identifier: GPL-2.0-only
+ */
+
+#include "highway-wifi-phy.h"
+
+#include "highway-wifi-channel.h"
+
+#include "ns3/log.h"
+
+namespace ns3
+{
+
+NS_LOG_COMPONENT_DEFINE("HighwayWifiPhy");
+
+NS_OBJECT_ENSURE_REGISTERED(HighwayWifiPhy);
+
+TypeId
+HighwayWifiPhy::GetTypeId()
+{
+    static TypeId tid = TypeId("ns3::HighwayWifiPhy")
+                            .SetParent<YansWifiPhy>()
+                            .SetGroupName("IntentSharing")
+                            .AddConstructor<HighwayWifiPhy>();
+    return tid;
+}
+
+HighwayWifiPhy::HighwayWifiPhy()
+{
+    NS_LOG_FUNCTION(this);
+}
+
+HighwayWifiPhy::~HighwayWifiPhy()
+{
+    NS_LOG_FUNCTION(this);
+}
+
+void
+HighwayWifiPhy::DoDispose()
+{
+    NS_LOG_FUNCTION(this);
+    m_highwayChannel = nullptr;
+    YansWifiPhy::DoDispose();
+}
+
+void
+HighwayWifiPhy::SetHighwayChannel(Ptr<HighwayWifiChannel> channel)
+{
+    NS_LOG_FUNCTION(this << channel);
+    m_highwayChannel = channel;
+    m_highwayChannel->Add(this);
+}
+
+Ptr<Channel>
+HighwayWifiPhy::GetChannel() const
+{
+    return m_highwayChannel;
+}
+
+void
+HighwayWifiPhy::StartTx(Ptr<const WifiPpdu> ppdu, const WifiTxVector& txVector)
+{
+    NS_LOG_FUNCTION(this << ppdu);
+    NS_ABORT_MSG_IF(!m_highwayChannel, "HighwayWifiPhy: no HighwayWifiChannel set");
+    // The same power as YansWifiPhy::StartTx hands to its channel.
+    m_highwayChannel->Send(this, ppdu, GetTxPowerForTransmission(ppdu) + GetTxGain());
+}
+
+} // namespace ns3

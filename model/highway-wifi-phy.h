@@ -1,0 +1,54 @@
+/*
+ * SPDX-License-Identifier: GPL-2.0-only
+ */
+
+#ifndef INTENT_SHARING_HIGHWAY_WIFI_PHY_H
+#define INTENT_SHARING_HIGHWAY_WIFI_PHY_H
+
+#include "ns3/yans-wifi-phy.h"
+
+namespace ns3
+{
+
+class HighwayWifiChannel;
+
+/**
+ * \ingroup intent-sharing
+ * \brief A YANS PHY that transmits through a HighwayWifiChannel.
+ *
+ * Everything but the channel is YansWifiPhy's (interference, preamble detection, error rate,
+ * state machine), so a frame is received exactly as a YansWifiPhy would receive it; only
+ * StartTx, which ns-3.37 declares virtual, hands the PPDU to the highway channel instead of a
+ * YansWifiChannel. No patch to the ns-3 tree is needed.
+ */
+class HighwayWifiPhy : public YansWifiPhy
+{
+  public:
+    /**
+     * \brief Get the type ID.
+     * \return the object TypeId
+     */
+    static TypeId GetTypeId();
+
+    HighwayWifiPhy();
+    ~HighwayWifiPhy() override;
+
+    void StartTx(Ptr<const WifiPpdu> ppdu, const WifiTxVector& txVector) override;
+    Ptr<Channel> GetChannel() const override;
+
+    /**
+     * \brief Connects the PHY to a highway channel (and adds it there).
+     * \param channel the channel
+     */
+    void SetHighwayChannel(Ptr<HighwayWifiChannel> channel);
+
+  protected:
+    void DoDispose() override;
+
+  private:
+    Ptr<HighwayWifiChannel> m_highwayChannel; //!< the channel this PHY is connected to
+};
+
+} // namespace ns3
+
+#endif /* INTENT_SHARING_HIGHWAY_WIFI_PHY_H */
