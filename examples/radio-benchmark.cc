@@ -104,6 +104,7 @@ struct Run
     Result* r = nullptr;                      //!< result
     std::vector<Ptr<MobilityModel>> mobility; //!< per node
     std::map<Mac48Address, uint32_t> nodeOf;  //!< MAC -> node index
+    std::vector<Ptr<Socket>> sockets;         //!< kept alive: nodes do not own packet sockets
 
     /// \return the bin of the minimum-image distance between nodes a and b, or -1
     int Bin(uint32_t a, uint32_t b) const
@@ -226,7 +227,9 @@ RunOne(const Parameters& p, const std::string& kind, Result& r)
         PacketSocketAddress remote = local;
         remote.SetPhysicalAddress(dev->GetBroadcast());
         socket->Connect(remote);
-        socket->SetRecvCallback(MakeCallback(&Run::Receive, &run).Bind(i));
+        run.sockets.push_back(socket);
+        socket->SetRecvCallback(
+            Callback<void, Ptr<Socket>>([&run, i](Ptr<Socket> s) { run.Receive(i, s); }));
         Simulator::Schedule(Seconds(phase->GetValue(0.0, 1.0 / p.rate)),
                             &Run::Send,
                             &run,

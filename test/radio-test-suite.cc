@@ -80,6 +80,7 @@ struct Record
     double lastRxPowerDbm = NAN;              //!< signal of the last MonitorSnifferRx
     std::map<Mac48Address, uint32_t> nodeOf;  //!< MAC address -> node index
     std::vector<Ptr<MobilityModel>> mobility; //!< mobility per node index
+    std::vector<Ptr<Socket>> sockets;         //!< kept alive: nodes do not own packet sockets
     double length = 0;                        //!< road period [m]
 
     void Add(const std::string& line)
@@ -160,7 +161,7 @@ struct Scenario
     double txPower = 10.0;     //!< transmit power [dBm]
     double duration = 4.0;     //!< simulated time [s]
     double floor = -1000.0;    //!< interference floor [dBm]
-    double indexMargin = 50.0; //!< highway channel IndexMargin [m]
+    double indexMargin = 10.0; //!< highway channel IndexMargin [m]
     double maxSpeed = 70.0;    //!< highway channel MaxSpeed [m/s]
 
     /**
@@ -222,7 +223,9 @@ struct Scenario
             remote.SetPhysicalAddress(dev->GetBroadcast());
             remote.SetProtocol(PROTOCOL);
             socket->Connect(remote);
-            socket->SetRecvCallback(MakeBoundCallback(&OnSocketRx, &r, i));
+            r.sockets.push_back(socket);
+            socket->SetRecvCallback(
+                Callback<void, Ptr<Socket>>([&r, i](Ptr<Socket> s) { OnSocketRx(&r, i, s); }));
             // 5 Hz; nodes with the same i % 7 send at the same instant (collisions, backoff).
             uint32_t size = 100 + (i * 37) % 300;
             for (double t = 0.1 + 0.003 * (i % 7); t < duration; t += 0.2)
@@ -254,8 +257,9 @@ class PeriodicPropagationTestCase : public TestCase
 {
   public:
     PeriodicPropagationTestCase()
-        : TestCase("Periodic loss and delay: stock two-ray and constant speed within L/2, the "
-                   "minimum image across the seam")
+        : TestCase(
+              "Periodic loss and delay: stock two-ray and constant speed within half a period, the "
+              "minimum image across the seam")
     {
     }
 
@@ -389,7 +393,9 @@ class SeamReceptionTestCase : public TestCase
                 PacketSocketAddress remote = local;
                 remote.SetPhysicalAddress(dev->GetBroadcast());
                 socket->Connect(remote);
-                socket->SetRecvCallback(MakeBoundCallback(&OnSocketRx, &r, i));
+                r.sockets.push_back(socket);
+                socket->SetRecvCallback(
+                    Callback<void, Ptr<Socket>>([&r, i](Ptr<Socket> s) { OnSocketRx(&r, i, s); }));
                 Simulator::Schedule(Seconds(0.1 + 0.05 * i),
                                     [socket]() { socket->Send(Create<Packet>(200)); });
             }
