@@ -35,6 +35,12 @@ set(intent_sharing_sources
     model/mscm-header.cc
     helper/highway-traffic-helper.cc
     helper/mscm-helper.cc
+    model/periodic-propagation-loss-model.cc
+    model/periodic-propagation-delay-model.cc
+    model/highway-wifi-channel.cc
+    model/highway-wifi-phy.cc
+    helper/highway-wifi-phy-helper.cc
+    helper/highway-wifi-helper.cc
 )
 
 set(intent_sharing_headers
@@ -67,6 +73,12 @@ set(intent_sharing_headers
     model/ideal-mscm-channel.h
     helper/highway-traffic-helper.h
     helper/mscm-helper.h
+    model/periodic-propagation-loss-model.h
+    model/periodic-propagation-delay-model.h
+    model/highway-wifi-channel.h
+    model/highway-wifi-phy.h
+    helper/highway-wifi-phy-helper.h
+    helper/highway-wifi-helper.h
 )
 
 set(intent_sharing_test_sources
@@ -84,6 +96,7 @@ set(intent_sharing_test_sources
     test/channel-comparison-test-suite.cc
     test/mscm-codec-checks.cc
     test/mscm-header-test-suite.cc
+    test/radio-test-suite.cc
 )
 
 build_lib(
@@ -92,6 +105,7 @@ build_lib(
   HEADER_FILES ${intent_sharing_headers}
   LIBRARIES_TO_LINK ${libwave}
                     ${libwifi}
+                    ${libpropagation}
                     ${libnetwork}
                     ${libstats}
                     ${libmobility}
