@@ -23,6 +23,9 @@ set(intent_sharing_sources
     model/kinematic-history.cc
     model/constant-acceleration-predictor.cc
     model/intent-predictor.cc
+    model/received-intent.cc
+    model/intent-store.cc
+    model/intent-v2x-predictor.cc
     model/lane-change-trigger.cc
     model/coordination-manager.cc
     model/coordination-controller.cc
@@ -47,6 +50,9 @@ set(intent_sharing_headers
     model/kinematic-history.h
     model/constant-acceleration-predictor.h
     model/intent-predictor.h
+    model/received-intent.h
+    model/intent-store.h
+    model/intent-v2x-predictor.h
     model/lane-change-trigger.h
     model/coordination-record.h
     model/coordination-transport.h
@@ -65,6 +71,7 @@ set(intent_sharing_test_sources
     test/highway-traffic-test-suite.cc
     test/trajectory-test-suite.cc
     test/predictor-test-suite.cc
+    test/intent-v2x-test-suite.cc
     test/trigger-test-suite.cc
     test/coordination-test-suite.cc
 )

@@ -26,3 +26,10 @@ build_lib_example(
   LIBRARIES_TO_LINK ${libintent-sharing}
                     ${libcore}
 )
+
+build_lib_example(
+  NAME intent-v2x-benchmark
+  SOURCE_FILES intent-v2x-benchmark.cc
+  LIBRARIES_TO_LINK ${libintent-sharing}
+                    ${libcore}
+)

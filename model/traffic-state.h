@@ -220,6 +220,21 @@ class TrafficState
     }
 
     /**
+     * \brief Puts a vehicle where a trajectory it announced says it is (a predictor following
+     * a received Intent); call SortLanes() after the last one.
+     * \param i index
+     * \param s position [m] (wrapped onto the road)
+     * \param v speed [m/s]
+     * \param a acceleration [m/s^2]
+     */
+    void SetKinematics(uint32_t i, double s, double v, double a)
+    {
+        m_s[i] = m_road.Wrap(s);
+        m_v[i] = v;
+        m_acc[i] = a;
+    }
+
+    /**
      * \brief Imposes an acceleration profile (a controller's hook).
      * \param i index
      * \param profile the profile

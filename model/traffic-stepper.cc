@@ -105,6 +105,13 @@ TrafficStepper::IsDecisionDue(const TrafficState& st, uint32_t i) const
 void
 TrafficStepper::Step(TrafficState& st)
 {
+    Move(st);
+    Decide(st);
+}
+
+void
+TrafficStepper::Move(TrafficState& st)
+{
     const uint32_t n = st.GetN();
     const RoadGeometry& road = st.m_road;
     const uint32_t lanes = road.GetLanesPerDirection();
@@ -256,8 +263,13 @@ TrafficStepper::Step(TrafficState& st)
     ++st.m_step;
     st.m_time = static_cast<double>(st.m_step) * dt;
     st.SortLanes();
+}
 
+void
+TrafficStepper::Decide(TrafficState& st)
+{
     // 5. Lane changes, then release the profiles that ended.
+    const uint32_t n = st.GetN();
     ChangeLanes(st);
     for (uint32_t i = 0; i < n; ++i)
     {

@@ -69,6 +69,21 @@ class TrafficStepper
      */
     void Step(TrafficState& state);
 
+    /**
+     * \brief The first half of Step(): accelerations, integration, lane order (the clock
+     * advances); no lane change yet.
+     * \param state the state
+     */
+    void Move(TrafficState& state);
+
+    /**
+     * \brief The second half of Step(): the due lane-change decisions, then the release of
+     * the profiles that ended. Between the halves a predictor may put the vehicles it follows
+     * from outside (received Intents) where they are, so that the decisions see them there.
+     * \param state the state
+     */
+    void Decide(TrafficState& state);
+
     /// \return the lane changes of the last step
     const std::vector<LaneChange>& GetLaneChanges() const
     {

@@ -1,0 +1,370 @@
+/*
+ * SPDX-License-Identifier: GPL-2.0-only
+ */
+
+#include "intent-v2x-predictor.h"
+
+#include "received-intent.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace ns3
+{
+
+IntentV2xPredictor::IntentV2xPredictor(const TrafficStepper& stepper)
+    : IntentV2xPredictor(stepper, Config())
+{
+}
+
+IntentV2xPredictor::IntentV2xPredictor(const TrafficStepper& stepper, const Config& config)
+    : m_source(&stepper),
+      m_stepper(stepper.GetConfig())
+{
+    SetConfig(config);
+}
+
+void
+IntentV2xPredictor::SetConfig(const Config& config)
+{
+    if (!(config.dPred > 0.0) || !std::isfinite(config.dPred))
+    {
+        throw std::invalid_argument("IntentV2xPredictor: dPred must be finite and > 0 m");
+    }
+    if (!(config.maxIntentAge >= 0.0))
+    {
+        throw std::invalid_argument("IntentV2xPredictor: maxIntentAge must be >= 0 s");
+    }
+    if (!(config.sensorRange > 0.0))
+    {
+        throw std::invalid_argument("IntentV2xPredictor: sensorRange must be > 0 m");
+    }
+    m_config = config;
+}
+
+void
+IntentV2xPredictor::Select(const TrafficState& world, uint32_t ego)
+{
+    const RoadGeometry& road = world.GetRoad();
+    const uint32_t lanes = road.GetLanesPerDirection();
+    const uint32_t dir = world.GetDirection(ego);
+    const uint32_t egoId = world.GetId(ego);
+    const double sEgo = world.GetPosition(ego);
+    const double now = world.GetTime();
+    const auto nTypes = static_cast<uint32_t>(world.GetTypes().size());
+    m_candidates.clear();
+
+    // 1. What the sensors see now: position, speed, lane and class of the nearest vehicles.
+    NearestNeighbours(world, ego, m_sensed);
+    for (uint32_t j : m_sensed)
+    {
+        if (j == ego)
+        {
+            continue;
+        }
+        const double d = road.Signed(sEgo, world.GetPosition(j));
+        if (std::abs(d) > m_config.sensorRange)
+        {
+            continue;
+        }
+        m_candidates.push_back({world.GetId(j),
+                                world.GetType(j),
+                                world.GetLane(j),
+                                world.GetPosition(j),
+                                world.GetSpeed(j),
+                                0.0,
+                                d,
+                                true,
+                                true,
+                                nullptr});
+    }
+    const size_t nSensed = m_candidates.size();
+
+    // 2. What was heard: each fresh Intent of the ego's direction, aligned to now.
+    if (m_store)
+    {
+        m_store->ForEachFresh(now, m_config.maxIntentAge, [&](const IntentStore::Entry& e) {
+            const ReceivedIntent& in = *e.intent;
+            if (in.GetSender() == egoId || in.GetDirection() != dir || in.GetType() >= nTypes)
+            {
+                return;
+            }
+            double s;
+            double v;
+            uint32_t lane;
+            const double a = in.At(now, s, v, lane);
+            s = road.Wrap(s);
+            const double d = road.Signed(sEgo, s);
+            for (size_t k = 0; k < nSensed; ++k)
+            {
+                Candidate& c = m_candidates[k];
+                if (c.id == in.GetSender())
+                {
+                    // Sensed and heard: its plan says more than its current speed.
+                    c.lane = lane;
+                    c.s = s;
+                    c.v = v;
+                    c.a = a;
+                    c.d = d;
+                    c.intent = &in;
+                    return;
+                }
+            }
+            m_candidates.push_back(
+                {in.GetSender(), in.GetType(), lane, s, v, a, d, false, false, &in});
+        });
+    }
+
+    // 3. The window: the sensed vehicles, the heard ones up to dPred ahead and the first heard
+    // beyond it in each lane, and the `behind` nearest known ones behind in each lane.
+    constexpr uint32_t MAX_LANES = 16;
+    uint32_t edge[MAX_LANES];
+    for (uint32_t l = 0; l < MAX_LANES; ++l)
+    {
+        edge[l] = TrafficState::NONE;
+    }
+    m_order.clear();
+    for (uint32_t k = 0; k < m_candidates.size(); ++k)
+    {
+        Candidate& c = m_candidates[k];
+        if (c.lane >= lanes || c.lane >= MAX_LANES)
+        {
+            continue;
+        }
+        if (c.d > 0.0)
+        {
+            if (c.d <= m_config.dPred)
+            {
+                c.keep = true;
+            }
+            else if (!c.sensed &&
+                     (edge[c.lane] == TrafficState::NONE || c.d < m_candidates[edge[c.lane]].d ||
+                      (c.d == m_candidates[edge[c.lane]].d &&
+                       c.id < m_candidates[edge[c.lane]].id)))
+            {
+                edge[c.lane] = k;
+            }
+        }
+        else
+        {
+            m_order.push_back(k);
+        }
+    }
+    for (uint32_t l = 0; l < lanes && l < MAX_LANES; ++l)
+    {
+        if (edge[l] != TrafficState::NONE)
+        {
+            m_candidates[edge[l]].keep = true;
+        }
+    }
+    // Behind: nearest first in each lane (identifier breaks ties, for determinism).
+    std::sort(m_order.begin(), m_order.end(), [this](uint32_t x, uint32_t y) {
+        const Candidate& a = m_candidates[x];
+        const Candidate& b = m_candidates[y];
+        if (a.lane != b.lane)
+        {
+            return a.lane < b.lane;
+        }
+        if (a.d != b.d)
+        {
+            return a.d > b.d;
+        }
+        return a.id < b.id;
+    });
+    uint32_t rank = 0;
+    for (size_t r = 0; r < m_order.size(); ++r)
+    {
+        Candidate& c = m_candidates[m_order[r]];
+        if (r > 0 && m_candidates[m_order[r - 1]].lane != c.lane)
+        {
+            rank = 0;
+        }
+        if (rank < m_config.behind)
+        {
+            c.keep = true;
+        }
+        ++rank;
+    }
+}
+
+void
+IntentV2xPredictor::SnapKinematics()
+{
+    const double t = m_window.GetTime();
+    for (uint32_t i = 0; i < m_window.GetN(); ++i)
+    {
+        const ReceivedIntent* in = m_follow[i];
+        if (!in)
+        {
+            continue;
+        }
+        double s;
+        double v;
+        const double a = in->At(t, s, v, m_snapLane[i]);
+        m_window.SetKinematics(i, s, v, a);
+    }
+    m_window.SortLanes();
+}
+
+void
+IntentV2xPredictor::SnapLanes(uint32_t idFrom, uint32_t idBelow)
+{
+    for (uint32_t i = 0; i < m_window.GetN(); ++i)
+    {
+        const uint32_t id = m_window.GetId(i);
+        if (m_follow[i] && id >= idFrom && id < idBelow && m_snapLane[i] != m_window.GetLane(i))
+        {
+            m_window.MoveToLane(i, m_snapLane[i]);
+        }
+    }
+}
+
+void
+IntentV2xPredictor::Predict(const TrafficState& world,
+                            uint32_t ego,
+                            double horizon,
+                            PredictedScene& scene)
+{
+    // Same settings as the traffic now (a controller may have changed them since).
+    m_stepper.SetConfig(m_source->GetConfig());
+    const RoadGeometry& road = world.GetRoad();
+    const double dt = m_stepper.GetConfig().timeStep;
+    const auto steps = static_cast<uint32_t>(std::lround(horizon / dt));
+    const uint32_t egoId = world.GetId(ego);
+    const auto& types = world.GetTypes();
+    Select(world, ego);
+
+    // The ego as it knows itself (copied: parameters, phase, profile, directed lane, clock),
+    // then the others in identifier order with their class's default parameters.
+    m_egoOnly.assign(1, ego);
+    m_window.CopyWindow(world, m_egoOnly, road);
+    m_order.clear();
+    for (uint32_t k = 0; k < m_candidates.size(); ++k)
+    {
+        if (m_candidates[k].keep)
+        {
+            m_order.push_back(k);
+        }
+    }
+    std::sort(m_order.begin(), m_order.end(), [this](uint32_t x, uint32_t y) {
+        return m_candidates[x].id < m_candidates[y].id;
+    });
+    m_follow.assign(1, nullptr);
+    m_lastHeard = 0;
+    m_lastSensedOnly = 0;
+    for (uint32_t k : m_order)
+    {
+        const Candidate& c = m_candidates[k];
+        TrafficState::VehicleInit init;
+        init.id = c.id;
+        init.type = c.type;
+        init.desiredSpeed = types[c.type].desiredSpeed;
+        init.direction = world.GetDirection(ego);
+        init.lane = c.lane;
+        init.position = c.s;
+        init.speed = c.v;
+        const uint32_t i = m_window.Add(init);
+        // Nobody but the ego is driven by the model: the others follow an Intent or keep
+        // their speed and lane.
+        m_window.SetFrozen(i, true);
+        m_window.SetKinematics(i, c.s, c.v, c.a);
+        m_follow.push_back(c.intent);
+        if (c.intent)
+        {
+            ++m_lastHeard;
+        }
+        else
+        {
+            ++m_lastSensedOnly;
+        }
+    }
+    m_window.SortLanes();
+
+    scene.Reset(road, egoId, world.GetTime(), dt, GetName());
+    const uint32_t n = m_window.GetN();
+    m_snapLane.assign(n, 0);
+    m_unwrap.assign(n, 0.0);
+    m_lastS.resize(n);
+    for (uint32_t k = 0; k < n; ++k)
+    {
+        Trajectory& tr = scene.Add(m_window.GetId(k),
+                                   m_window.GetType(k),
+                                   m_window.GetDesiredSpeed(k),
+                                   m_window.GetLength(k));
+        m_lastS[k] = m_window.GetPosition(k);
+        tr.Append(m_lastS[k],
+                  m_window.GetLane(k),
+                  m_window.GetSpeed(k),
+                  m_window.GetAcceleration(k));
+    }
+    const double half = 0.5 * road.GetLength();
+    for (uint32_t step = 0; step < steps; ++step)
+    {
+        // The world's order within a step: everyone moves; then the lane-change decisions in
+        // identifier order, each seeing the lanes as changed by the lower identifiers.
+        m_stepper.Move(m_window);
+        SnapKinematics();
+        SnapLanes(0, egoId);
+        m_stepper.Decide(m_window);
+        SnapLanes(egoId + 1, TrafficState::NONE);
+        for (uint32_t k = 0; k < n; ++k)
+        {
+            double s = m_window.GetPosition(k);
+            if (road.IsPeriodic() && s < m_lastS[k] - half)
+            {
+                m_unwrap[k] += road.GetLength(); // crossed the seam
+            }
+            m_lastS[k] = s;
+            scene.GetTrajectory(k).Append(s + m_unwrap[k],
+                                          m_window.GetLane(k),
+                                          m_window.GetSpeed(k),
+                                          m_window.GetAcceleration(k));
+        }
+    }
+}
+
+void
+IntentV2xPredictor::SampleEgo(const PredictedScene& scene,
+                              double horizon,
+                              double pointInterval,
+                              std::vector<MscmTrajectoryPoint>& out)
+{
+    if (!(pointInterval > 0.0) || !(horizon >= 0.0))
+    {
+        throw std::invalid_argument(
+            "IntentV2xPredictor: the point interval must be > 0 s and the horizon >= 0 s");
+    }
+    out.clear();
+    const uint32_t k = scene.Find(scene.GetEgo());
+    if (k == 0xffffffffu)
+    {
+        return;
+    }
+    const Trajectory& tr = scene.GetTrajectory(k);
+    const auto points = static_cast<uint32_t>(std::floor(horizon / pointInterval + 1e-9));
+    for (uint32_t j = 0; j <= points; ++j)
+    {
+        const double t = scene.GetStartTime() + j * pointInterval;
+        const TrajectoryPoint p = tr.At(t);
+        MscmTrajectoryPoint q;
+        q.t = t;
+        q.s = p.s;
+        q.lane = static_cast<uint8_t>(p.lane);
+        q.v = p.v;
+        out.push_back(q);
+    }
+}
+
+void
+IntentV2xPredictor::Plan(const TrafficState& world,
+                         uint32_t ego,
+                         double horizon,
+                         double pointInterval,
+                         std::vector<MscmTrajectoryPoint>& out)
+{
+    Predict(world, ego, horizon, m_planScene);
+    SampleEgo(m_planScene, horizon, pointInterval, out);
+}
+
+} // namespace ns3

@@ -1,0 +1,199 @@
+/*
+ * SPDX-License-Identifier: GPL-2.0-only
+ */
+
+#ifndef INTENT_SHARING_INTENT_V2X_PREDICTOR_H
+#define INTENT_SHARING_INTENT_V2X_PREDICTOR_H
+
+#include "intent-store.h"
+#include "mscm-message.h"
+#include "traffic-state.h"
+#include "traffic-stepper.h"
+#include "trajectory-predictor.h"
+
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace ns3
+{
+
+class ReceivedIntent;
+
+/**
+ * \brief Over-the-air intent sharing ("intent-v2x"): the ego's forecast, and its own planned
+ * trajectory, from what the ego knows: itself, its sensors' view of its immediate neighbours
+ * and the Intents it received.
+ *
+ * A window TrafficState holds the ego (its full state: parameters, lane-change phase, imposed
+ * profile, directed lane), the vehicles of TrajectoryPredictor::NearestNeighbours (position,
+ * speed, lane, class; the class's default parameters) and every vehicle of the ego's direction
+ * whose fresh Intent (at most maxIntentAge old) it holds and that lies up to dPred ahead (and
+ * the first beyond, per lane) or among the `behind` nearest behind in its lane. The traffic's
+ * own TrafficStepper then drives the ego; heard vehicles are put where their Intents say after
+ * every step, sensed-but-unheard ones keep their speed and lane (the baseline's assumption).
+ * The ego's trajectory is its plan (Plan), what its Intents carry: plans built from the plans
+ * it received. Allocation-free after the first calls.
+ */
+class IntentV2xPredictor : public TrajectoryPredictor
+{
+  public:
+    /// Settings.
+    struct Config
+    {
+        double dPred = 500.0;      //!< window ahead of the ego [m]
+        uint32_t behind = 2;       //!< heard vehicles kept behind the ego in each lane
+        double maxIntentAge = 1.5; //!< an older Intent is ignored [s]
+        /// Sensed neighbours farther than this are not seen [m] (default: the baseline's, none)
+        double sensorRange = std::numeric_limits<double>::infinity();
+    };
+
+    /**
+     * \brief Default settings.
+     * \param stepper the traffic's stepper: its settings are read at every prediction, so it
+     * must outlive the predictor
+     */
+    explicit IntentV2xPredictor(const TrafficStepper& stepper);
+
+    /**
+     * \param stepper the traffic's stepper (must outlive the predictor)
+     * \param config settings (std::invalid_argument if out of range)
+     */
+    IntentV2xPredictor(const TrafficStepper& stepper, const Config& config);
+
+    const char* GetName() const override
+    {
+        return "intent-v2x";
+    }
+
+    /// \return the settings
+    const Config& GetConfig() const
+    {
+        return m_config;
+    }
+
+    /// \param config settings (std::invalid_argument if out of range)
+    void SetConfig(const Config& config);
+
+    /**
+     * \brief The Intents the next Predict or Plan may use: the ego's own store.
+     * \param store the ego's received Intents (nullptr: none); must stay valid until then
+     */
+    void SetStore(const IntentStore* store)
+    {
+        m_store = store;
+    }
+
+    /// \return the store in use
+    const IntentStore* GetStore() const
+    {
+        return m_store;
+    }
+
+    void Predict(const TrafficState& world,
+                 uint32_t ego,
+                 double horizon,
+                 PredictedScene& scene) override;
+
+    /**
+     * \brief The ego's planned trajectory (what its Intents carry), from the same computation
+     * as Predict.
+     * \param world the traffic state now (only the ego and its sensed neighbours are read)
+     * \param ego the ego's index in world
+     * \param horizon how far ahead [s]
+     * \param pointInterval time between points [s] (> 0)
+     * \param out the points at now, now + pointInterval, ... up to now + horizon (cleared
+     * first): times on the state's clock, positions unwrapped (continuous across the seam,
+     * the first in [0, L))
+     */
+    void Plan(const TrafficState& world,
+              uint32_t ego,
+              double horizon,
+              double pointInterval,
+              std::vector<MscmTrajectoryPoint>& out);
+
+    /**
+     * \brief Samples the ego's trajectory of a scene as Intent points (Plan without a new
+     * prediction, when the scene of the trigger check is at hand).
+     * \param scene a scene with the ego
+     * \param horizon how far ahead [s]
+     * \param pointInterval time between points [s] (> 0)
+     * \param out the points (cleared first)
+     */
+    static void SampleEgo(const PredictedScene& scene,
+                          double horizon,
+                          double pointInterval,
+                          std::vector<MscmTrajectoryPoint>& out);
+
+    /// \return the number of vehicles in the last window (ego included)
+    uint32_t GetLastWindowSize() const
+    {
+        return m_window.GetN();
+    }
+
+    /// \return how many vehicles of the last window followed an Intent
+    uint32_t GetLastHeard() const
+    {
+        return m_lastHeard;
+    }
+
+    /// \return how many vehicles of the last window were sensed but not heard
+    uint32_t GetLastSensedOnly() const
+    {
+        return m_lastSensedOnly;
+    }
+
+  private:
+    /// A vehicle the ego knows of, as it knows it now.
+    struct Candidate
+    {
+        uint32_t id;                  //!< vehicle identifier
+        uint32_t type;                //!< class (type index)
+        uint32_t lane;                //!< lane within the direction
+        double s;                     //!< position on the road [m]
+        double v;                     //!< speed [m/s]
+        double a;                     //!< acceleration [m/s^2]
+        double d;                     //!< signed distance ahead of the ego [m]
+        bool sensed;                  //!< seen by the ego's sensors
+        bool keep;                    //!< selected for the window
+        const ReceivedIntent* intent; //!< its Intent, or nullptr
+    };
+
+    /// \brief Gathers and selects the candidates of one ego.
+    void Select(const TrafficState& world, uint32_t ego);
+
+    /**
+     * \brief Puts the heard vehicles where their Intents say at the window's time (positions,
+     * speeds, accelerations; lane order restored) and notes their lanes.
+     */
+    void SnapKinematics();
+
+    /**
+     * \brief Moves the heard vehicles with identifiers in [idFrom, idBelow) to the lanes noted
+     * by the last SnapKinematics().
+     * \param idFrom first identifier
+     * \param idBelow identifier bound (excluded)
+     */
+    void SnapLanes(uint32_t idFrom, uint32_t idBelow);
+
+    const TrafficStepper* m_source;              //!< the traffic's stepper
+    TrafficStepper m_stepper;                    //!< same model, own scratch space
+    Config m_config;                             //!< settings
+    const IntentStore* m_store = nullptr;        //!< the ego's received Intents
+    TrafficState m_window;                       //!< the forecast world
+    std::vector<Candidate> m_candidates;         //!< scratch: known vehicles
+    std::vector<uint32_t> m_order;               //!< scratch: candidate indices
+    std::vector<uint32_t> m_sensed;              //!< scratch: sensed neighbours (world indices)
+    std::vector<uint32_t> m_egoOnly;             //!< scratch: {ego}
+    std::vector<const ReceivedIntent*> m_follow; //!< per window vehicle: its Intent or nullptr
+    std::vector<uint32_t> m_snapLane;            //!< per window vehicle: its Intent's lane now
+    std::vector<double> m_unwrap;                //!< per window vehicle: unwrapping offset [m]
+    std::vector<double> m_lastS;                 //!< per window vehicle: last recorded position [m]
+    PredictedScene m_planScene;                  //!< scratch scene of Plan
+    uint32_t m_lastHeard = 0;                    //!< heard vehicles in the last window
+    uint32_t m_lastSensedOnly = 0;               //!< sensed-only vehicles in the last window
+};
+
+} // namespace ns3
+
+#endif /* INTENT_SHARING_INTENT_V2X_PREDICTOR_H */

@@ -1,0 +1,151 @@
+/*
+ * SPDX-License-Identifier: GPL-2.0-only
+ */
+
+#ifndef INTENT_SHARING_RECEIVED_INTENT_H
+#define INTENT_SHARING_RECEIVED_INTENT_H
+
+#include "mscm-message.h"
+#include "road-geometry.h"
+#include "vehicle-params.h"
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace ns3
+{
+
+/**
+ * \brief A decoded Intent as its receivers use it: the sender's planned trajectory, ready to be
+ * queried at any time.
+ *
+ * Built once per transmission (Create) and shared by every receiver through a
+ * std::shared_ptr<const ReceivedIntent>, so it is immutable and At() is cheap (a binary search
+ * over at most MscmMessage::MAX_POINTS points and a cubic). Positions are unwrapped on
+ * construction: the first point is wrapped into [0, L) and every later one continues from its
+ * predecessor by the minimum-image distance, so they grow continuously across the seam whether
+ * the sender wrapped them or not. The vehicle class is guessed from the length, as a receiver
+ * knows a vehicle's length (J2735 VehicleSize) but not its driver's parameters. Plain C++.
+ */
+class ReceivedIntent
+{
+  public:
+    /// One point of the planned trajectory.
+    struct Point
+    {
+        double t;      //!< time (simulation clock) [s]
+        double s;      //!< front bumper, unwrapped [m]
+        double v;      //!< speed [m/s]
+        uint32_t lane; //!< lane within the direction
+    };
+
+    /**
+     * \brief Builds the receivers' view of an Intent, or rejects it.
+     *
+     * Rejected (nullptr): a message that is not an Intent, a direction or lane outside the road,
+     * a non-finite number, a negative speed or length, point times that do not strictly
+     * increase. Without trajectory points the sender's current state is the only point; when
+     * the message's timestamp precedes the first point, the current state is put in front.
+     * \param msg the decoded message
+     * \param road the road (lanes, directions, seam)
+     * \param types the traffic's vehicle type table (for the class guess)
+     * \return the shared, immutable intent, or nullptr if the message is not usable
+     */
+    static std::shared_ptr<const ReceivedIntent> Create(const MscmMessage& msg,
+                                                        const RoadGeometry& road,
+                                                        const std::vector<VehicleParams>& types);
+
+    /**
+     * \brief The type whose length is nearest to a vehicle's, obstacles excluded (ties: the
+     * lower index).
+     * \param length the vehicle length [m]
+     * \param types the type table
+     * \return the type index (0 if the table holds obstacles only)
+     */
+    static uint32_t GuessType(double length, const std::vector<VehicleParams>& types);
+
+    /// \return the sender's identifier
+    uint32_t GetSender() const
+    {
+        return m_sender;
+    }
+
+    /// \return the message timestamp (simulation clock) [s]
+    double GetTimestamp() const
+    {
+        return m_timestamp;
+    }
+
+    /// \return the sender's direction of travel
+    uint32_t GetDirection() const
+    {
+        return m_direction;
+    }
+
+    /// \return the sender's length [m]
+    double GetLength() const
+    {
+        return m_length;
+    }
+
+    /// \return the guessed type index in the traffic's table
+    uint32_t GetType() const
+    {
+        return m_type;
+    }
+
+    /// \return the number of points (>= 1)
+    uint32_t GetN() const
+    {
+        return static_cast<uint32_t>(m_points.size());
+    }
+
+    /// \param k index \return point k
+    const Point& GetPoint(uint32_t k) const
+    {
+        return m_points[k];
+    }
+
+    /// \return time of the first point [s]
+    double GetStartTime() const
+    {
+        return m_points.front().t;
+    }
+
+    /// \return time of the last point [s]
+    double GetEndTime() const
+    {
+        return m_points.back().t;
+    }
+
+    /**
+     * \brief The planned state at any time.
+     *
+     * Between two points, position and speed follow the cubic Hermite interpolant of (s, v)
+     * (exact when the acceleration is constant between the points), with the speed kept >= 0
+     * and the position between the two points' positions; the lane is that of the point at or
+     * before t. Before the first point the first point is extrapolated back at its speed; past
+     * the last, forward at the last point's speed, in that point's lane.
+     * \param t time [s]
+     * \param s position, unwrapped (wrap it with RoadGeometry::Wrap for the road) [m]
+     * \param v speed [m/s]
+     * \param lane lane within the direction
+     * \return the acceleration of the interpolant at t (0 outside the points) [m/s^2]
+     */
+    double At(double t, double& s, double& v, uint32_t& lane) const;
+
+  private:
+    ReceivedIntent() = default;
+
+    uint32_t m_sender = 0;       //!< sender identifier
+    double m_timestamp = 0.0;    //!< message timestamp [s]
+    uint32_t m_direction = 0;    //!< direction of travel
+    double m_length = 0.0;       //!< vehicle length [m]
+    uint32_t m_type = 0;         //!< guessed type index
+    std::vector<Point> m_points; //!< the planned trajectory (unwrapped)
+};
+
+} // namespace ns3
+
+#endif /* INTENT_SHARING_RECEIVED_INTENT_H */

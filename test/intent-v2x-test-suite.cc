@@ -1,0 +1,744 @@
+/*
+ * SPDX-License-Identifier: GPL-2.0-only
+ */
+
+#include "ns3/constant-speed-predictor.h"
+#include "ns3/intent-predictor.h"
+#include "ns3/intent-store.h"
+#include "ns3/intent-v2x-predictor.h"
+#include "ns3/received-intent.h"
+#include "ns3/test.h"
+
+#include <cmath>
+#include <limits>
+#include <memory>
+
+using namespace ns3;
+
+namespace
+{
+
+/// The type table of these tests: a car, a slower truck (right and middle lanes), an obstacle.
+std::vector<VehicleParams>
+Types()
+{
+    VehicleParams car;
+    VehicleParams truck;
+    truck.vehicleClass = VehicleParams::TRUCK;
+    truck.length = 12.0;
+    truck.desiredSpeed = 80.0 / 3.6;
+    truck.maxAcceleration = 0.6;
+    truck.highestLane = 1;
+    VehicleParams obstacle = car;
+    obstacle.vehicleClass = VehicleParams::OBSTACLE;
+    obstacle.highestLane = 0;
+    return {car, truck, obstacle};
+}
+
+/// A one-direction road (three lanes by default).
+TrafficState
+MakeWorld(bool periodic, double length = 5000.0, uint32_t lanes = 3)
+{
+    TrafficState st(RoadGeometry(length, lanes, 3.5, 1, periodic, 0.0));
+    st.SetTypes(Types());
+    return st;
+}
+
+/// Adds a vehicle (v0 < 0: its class's default) and re-sorts the lanes.
+uint32_t
+AddVehicle(TrafficState& st, uint32_t lane, double s, double v, double v0 = -1.0, uint32_t type = 0)
+{
+    TrafficState::VehicleInit init;
+    init.id = st.GetN();
+    init.type = type;
+    init.lane = lane;
+    init.position = s;
+    init.speed = v;
+    init.desiredSpeed = v0 < 0.0 ? st.GetTypes()[type].desiredSpeed : v0;
+    uint32_t i = st.Add(init);
+    st.SortLanes();
+    return i;
+}
+
+/// An Intent message of vehicle `sender` with the given points.
+MscmMessage
+MakeIntent(uint32_t sender,
+           double timestamp,
+           double length,
+           const std::vector<MscmTrajectoryPoint>& points)
+{
+    MscmMessage m;
+    m.type = MscmMessage::INTENT;
+    m.source = sender;
+    m.timestamp = timestamp;
+    m.state.length = length;
+    if (!points.empty())
+    {
+        m.state.lane = points.front().lane;
+        m.state.position = points.front().s;
+        m.state.speed = points.front().v;
+    }
+    m.trajectory = points;
+    return m;
+}
+
+/// Points of constant acceleration a from (t0, s0, v0) every h, n points, in one lane.
+std::vector<MscmTrajectoryPoint>
+ConstantAcceleration(double t0, double s0, double v0, double a, double h, uint32_t n, uint8_t lane)
+{
+    std::vector<MscmTrajectoryPoint> pts;
+    for (uint32_t k = 0; k < n; ++k)
+    {
+        double tau = k * h;
+        pts.push_back({t0 + tau, s0 + v0 * tau + 0.5 * a * tau * tau, lane, v0 + a * tau});
+    }
+    return pts;
+}
+
+/// \return the scene trajectory of vehicle id, or nullptr
+const Trajectory*
+Find(const PredictedScene& scene, uint32_t id)
+{
+    uint32_t k = scene.Find(id);
+    return k == 0xffffffffu ? nullptr : &scene.GetTrajectory(k);
+}
+
+/**
+ * Fills a store with every vehicle's exact future (the world stepped on a copy), one point
+ * every `every` steps over `seconds`: the Intents a perfect, lossless channel would deliver
+ * if every vehicle planned perfectly.
+ */
+void
+ExactFutureIntents(const TrafficState& world,
+                   const TrafficStepper& stepper,
+                   double seconds,
+                   uint32_t every,
+                   IntentStore& store)
+{
+    const auto steps = static_cast<uint32_t>(std::lround(seconds / stepper.GetConfig().timeStep));
+    std::vector<std::vector<MscmTrajectoryPoint>> points(world.GetN());
+    std::vector<double> unwrap(world.GetN(), 0.0);
+    TrafficState future = world;
+    TrafficStepper copy(stepper.GetConfig());
+    auto record = [&]() {
+        for (uint32_t i = 0; i < future.GetN(); ++i)
+        {
+            auto& p = points[future.GetId(i)];
+            double s = future.GetPosition(i) + unwrap[i];
+            if (!p.empty() && s < p.back().s - 0.5 * future.GetRoad().GetLength())
+            {
+                unwrap[i] += future.GetRoad().GetLength();
+                s += future.GetRoad().GetLength();
+            }
+            p.push_back(
+                {future.GetTime(), s, static_cast<uint8_t>(future.GetLane(i)), future.GetSpeed(i)});
+        }
+    };
+    record();
+    for (uint32_t k = 1; k <= steps; ++k)
+    {
+        copy.Step(future);
+        if (k % every == 0)
+        {
+            record();
+        }
+    }
+    for (uint32_t i = 0; i < world.GetN(); ++i)
+    {
+        auto in = ReceivedIntent::Create(
+            MakeIntent(world.GetId(i), world.GetTime(), world.GetLength(i), points[world.GetId(i)]),
+            world.GetRoad(),
+            world.GetTypes());
+        store.Add(in, world.GetTime());
+    }
+}
+
+} // namespace
+
+/**
+ * \ingroup intent-sharing-tests
+ * \brief A received Intent: Hermite alignment, extrapolation, lanes, seam, validation, class.
+ */
+class ReceivedIntentTestCase : public TestCase
+{
+  public:
+    ReceivedIntentTestCase()
+        : TestCase("received intent: Hermite exact for constant acceleration, constant speed "
+                   "past the end, lanes, seam, malformed rejected, class from length")
+    {
+    }
+
+  private:
+    void DoRun() override
+    {
+        RoadGeometry road(5000.0, 3, 3.5, 1, true, 0.0);
+        const std::vector<VehicleParams> types = Types();
+        // Braking at 1.5 m/s^2 from 30 m/s, a point every 0.5 s for 5 s.
+        const double a = -1.5;
+        auto pts = ConstantAcceleration(10.0, 1000.0, 30.0, a, 0.5, 11, 1);
+        for (uint32_t k = 6; k < pts.size(); ++k)
+        {
+            pts[k].lane = 2; // a lane change announced at t = 13 s
+        }
+        auto in = ReceivedIntent::Create(MakeIntent(7, 10.0, 5.0, pts), road, types);
+        NS_TEST_ASSERT_MSG_NE(in, nullptr, "a valid Intent");
+        if (!in)
+        {
+            return;
+        }
+        NS_TEST_ASSERT_MSG_EQ(in->GetSender(), 7u, "sender");
+        NS_TEST_ASSERT_MSG_EQ(in->GetN(), 11u, "no state point added: it is the first point");
+        for (double t : {10.0, 10.17, 11.3, 12.49, 12.5, 13.01, 14.77, 15.0})
+        {
+            double s;
+            double v;
+            uint32_t lane;
+            double acc = in->At(t, s, v, lane);
+            double tau = t - 10.0;
+            NS_TEST_ASSERT_MSG_EQ_TOL(s,
+                                      1000.0 + 30.0 * tau + 0.5 * a * tau * tau,
+                                      1e-9,
+                                      "s " << t);
+            NS_TEST_ASSERT_MSG_EQ_TOL(v, 30.0 + a * tau, 1e-9, "v " << t);
+            if (t < 15.0)
+            {
+                NS_TEST_ASSERT_MSG_EQ_TOL(acc, a, 1e-9, "a " << t);
+            }
+            NS_TEST_ASSERT_MSG_EQ(lane,
+                                  (t < 13.0 ? 1u : 2u),
+                                  "lane of the point at or before " << t);
+        }
+        // Past the last point: constant speed, last lane; before the first: back at its speed.
+        double s;
+        double v;
+        uint32_t lane;
+        in->At(17.0, s, v, lane);
+        const double s5 = 1000.0 + 30.0 * 5.0 + 0.5 * a * 25.0;
+        const double v5 = 30.0 + a * 5.0;
+        NS_TEST_ASSERT_MSG_EQ_TOL(s, s5 + 2.0 * v5, 1e-9, "constant speed past the end");
+        NS_TEST_ASSERT_MSG_EQ_TOL(v, v5, 1e-12, "speed kept");
+        NS_TEST_ASSERT_MSG_EQ(lane, 2u, "last lane kept");
+        in->At(9.5, s, v, lane);
+        NS_TEST_ASSERT_MSG_EQ_TOL(s, 1000.0 - 15.0, 1e-9, "extrapolated back at its speed");
+
+        // Across the seam, wrapped by the sender: continuous, and Wrap puts it on the road.
+        auto seam = ConstantAcceleration(0.0, 4990.0, 20.0, 0.0, 0.5, 5, 0);
+        for (auto& p : seam)
+        {
+            p.s = road.Wrap(p.s);
+        }
+        auto ws = ReceivedIntent::Create(MakeIntent(1, 0.0, 5.0, seam), road, types);
+        NS_TEST_ASSERT_MSG_NE(ws, nullptr, "valid");
+        if (ws)
+        {
+            ws->At(1.25, s, v, lane);
+            NS_TEST_ASSERT_MSG_EQ_TOL(s, 4990.0 + 25.0, 1e-9, "unwrapped across the seam");
+            NS_TEST_ASSERT_MSG_EQ_TOL(road.Wrap(s), 15.0, 1e-9, "and wrapped onto the road");
+        }
+
+        // The current state is put in front when the trajectory starts later.
+        auto late = ConstantAcceleration(1.0, 120.0, 20.0, 0.0, 0.5, 3, 0);
+        MscmMessage m = MakeIntent(2, 0.0, 12.0, late);
+        m.state.position = 100.0;
+        auto li = ReceivedIntent::Create(m, road, types);
+        NS_TEST_ASSERT_MSG_EQ((li ? li->GetN() : 0u), 4u, "state point prepended");
+        NS_TEST_ASSERT_MSG_EQ((li ? li->GetType() : 9u), 1u, "12 m long: a truck");
+        li = ReceivedIntent::Create(MakeIntent(2, 0.0, 5.3, late), road, types);
+        NS_TEST_ASSERT_MSG_EQ((li ? li->GetType() : 9u), 0u, "5.3 m long: a car, not an obstacle");
+
+        // Malformed contents are rejected, never queried.
+        MscmMessage bad = MakeIntent(3, 0.0, 5.0, late);
+        bad.type = MscmMessage::REQUEST;
+        NS_TEST_ASSERT_MSG_EQ(ReceivedIntent::Create(bad, road, types), nullptr, "not an Intent");
+        bad = MakeIntent(3, 0.0, 5.0, late);
+        bad.trajectory[1].lane = 3;
+        NS_TEST_ASSERT_MSG_EQ(ReceivedIntent::Create(bad, road, types), nullptr, "lane");
+        bad = MakeIntent(3, 0.0, 5.0, late);
+        bad.trajectory[2].t = bad.trajectory[1].t;
+        NS_TEST_ASSERT_MSG_EQ(ReceivedIntent::Create(bad, road, types), nullptr, "time order");
+        bad = MakeIntent(3, 0.0, 5.0, late);
+        bad.trajectory[1].s = std::numeric_limits<double>::quiet_NaN();
+        NS_TEST_ASSERT_MSG_EQ(ReceivedIntent::Create(bad, road, types), nullptr, "NaN");
+        bad = MakeIntent(3, 0.0, 5.0, late);
+        bad.trajectory[1].v = -1.0;
+        NS_TEST_ASSERT_MSG_EQ(ReceivedIntent::Create(bad, road, types), nullptr, "speed < 0");
+        bad = MakeIntent(3, 0.0, 5.0, late);
+        bad.state.direction = 1;
+        NS_TEST_ASSERT_MSG_EQ(ReceivedIntent::Create(bad, road, types), nullptr, "direction");
+        bad = MakeIntent(3, 0.0, 5.0, {});
+        auto only = ReceivedIntent::Create(bad, road, types);
+        NS_TEST_ASSERT_MSG_EQ((only ? only->GetN() : 0u), 1u, "no points: the state alone");
+    }
+};
+
+/**
+ * \ingroup intent-sharing-tests
+ * \brief The store keeps the newest Intent of each sender and forgets the old ones.
+ */
+class IntentStoreTestCase : public TestCase
+{
+  public:
+    IntentStoreTestCase()
+        : TestCase("intent store: newest by timestamp kept, older rejected, freshness, expiry")
+    {
+    }
+
+  private:
+    void DoRun() override
+    {
+        RoadGeometry road(5000.0, 3, 3.5, 1, true, 0.0);
+        const std::vector<VehicleParams> types = Types();
+        auto make = [&](uint32_t sender, double ts) {
+            return ReceivedIntent::Create(
+                MakeIntent(sender, ts, 5.0, ConstantAcceleration(ts, 100.0, 20.0, 0.0, 0.5, 3, 0)),
+                road,
+                types);
+        };
+        IntentStore store;
+        NS_TEST_ASSERT_MSG_EQ(store.Add(make(5, 2.0), 2.01), true, "first of sender 5");
+        NS_TEST_ASSERT_MSG_EQ(store.Add(make(3, 1.0), 1.01), true, "first of sender 3");
+        NS_TEST_ASSERT_MSG_EQ(store.Add(make(5, 1.5), 2.20), false, "older, later: rejected");
+        NS_TEST_ASSERT_MSG_EQ(store.Add(make(5, 2.0), 2.30), false, "as old: rejected");
+        const IntentStore::Entry* e = store.Find(5);
+        NS_TEST_ASSERT_MSG_NE(e, nullptr, "held");
+        if (e)
+        {
+            NS_TEST_ASSERT_MSG_EQ_TOL(e->intent->GetTimestamp(), 2.0, 1e-12, "newest kept");
+            NS_TEST_ASSERT_MSG_EQ_TOL(e->receivedAt, 2.01, 1e-12, "its reception time");
+        }
+        NS_TEST_ASSERT_MSG_EQ(store.Add(make(5, 3.0), 3.01), true, "newer replaces");
+        e = store.Find(5);
+        NS_TEST_ASSERT_MSG_EQ_TOL((e ? e->intent->GetTimestamp() : 0.0), 3.0, 1e-12, "replaced");
+        NS_TEST_ASSERT_MSG_EQ(store.GetN(), 2u, "one entry per sender");
+        NS_TEST_ASSERT_MSG_EQ(store.Get(0).sender, 3u, "ascending sender order");
+        NS_TEST_ASSERT_MSG_EQ(store.Find(4), nullptr, "unknown sender");
+
+        uint32_t fresh = 0;
+        uint32_t freshSender = 0;
+        store.ForEachFresh(3.2, 1.5, [&](const IntentStore::Entry& x) {
+            ++fresh;
+            freshSender = x.sender;
+        });
+        NS_TEST_ASSERT_MSG_EQ(fresh, 1u, "sender 3 is 2.2 s old, sender 5 0.2 s");
+        NS_TEST_ASSERT_MSG_EQ(freshSender, 5u, "the fresh one");
+        NS_TEST_ASSERT_MSG_EQ(store.GetN(), 2u, "iterating does not drop");
+        NS_TEST_ASSERT_MSG_EQ(store.Expire(3.2, 1.5), 1u, "one expired");
+        NS_TEST_ASSERT_MSG_EQ(store.GetN(), 1u, "one left");
+        NS_TEST_ASSERT_MSG_EQ(store.Find(3), nullptr, "the old one went");
+        NS_TEST_ASSERT_MSG_EQ(store.Expire(4.5, 1.5), 0u, "exactly 1.5 s old is still fresh");
+        NS_TEST_ASSERT_MSG_EQ(store.Expire(4.6, 1.5), 1u, "then it goes");
+    }
+};
+
+/**
+ * \ingroup intent-sharing-tests
+ * \brief Exact Intents make intent-v2x's forecast of the ego the intent predictor's.
+ */
+class V2xExactIntentsTestCase : public TestCase
+{
+  public:
+    V2xExactIntentsTestCase()
+        : TestCase("intent-v2x with every neighbour's exact future as its Intent forecasts the "
+                   "ego as intent does (exactly on the step grid, closely from 0.5 s points)")
+    {
+    }
+
+  private:
+    void DoRun() override
+    {
+        // An open road, a platoon of cars and trucks at their class's desired speeds (which is
+        // all a receiver may assume of them); the ego, a faster car, must pass a truck.
+        TrafficState st = MakeWorld(false, 20000.0);
+        uint32_t ego = 0;
+        for (uint32_t l = 0; l < 3; ++l)
+        {
+            for (uint32_t k = 0; k < 8; ++k)
+            {
+                if (l == 2 && k % 3 != 0)
+                {
+                    continue; // room to overtake
+                }
+                const bool truck = l < 2 && (k == 2 || k == 5);
+                double s = 1000.0 + 48.0 * k + 13.0 * l + (k % 3) * 7.0;
+                uint32_t i = AddVehicle(st,
+                                        l,
+                                        s,
+                                        truck ? 21.0 : 24.0 + (k % 4),
+                                        (l == 1 && k == 1) ? 38.0 : -1.0,
+                                        truck ? 1 : 0);
+                if (l == 1 && k == 1)
+                {
+                    ego = i;
+                }
+            }
+        }
+        TrafficStepper stepper;
+        const double horizon = 6.0;
+        IntentPredictor intent(stepper, 2000.0, 8);
+        PredictedScene reference;
+        intent.Predict(st, ego, horizon, reference);
+        NS_TEST_ASSERT_MSG_EQ(reference.GetN(), st.GetN(), "intent's window holds everyone");
+        const Trajectory* ref = Find(reference, st.GetId(ego));
+        NS_TEST_ASSERT_MSG_NE(ref, nullptr, "ego predicted");
+        if (!ref)
+        {
+            return;
+        }
+        uint32_t egoChanges = 0;
+        for (uint32_t k = 1; k < ref->GetN(); ++k)
+        {
+            egoChanges += ref->GetPoint(k).lane != ref->GetPoint(k - 1).lane;
+        }
+        NS_TEST_ASSERT_MSG_GT(egoChanges, 0u, "the ego's future holds a lane change");
+
+        IntentV2xPredictor::Config config;
+        config.dPred = 2000.0;
+        config.behind = 8;
+        IntentV2xPredictor v2x(stepper, config);
+        NS_TEST_ASSERT_MSG_EQ(std::string(v2x.GetName()), "intent-v2x", "name");
+        for (uint32_t every : {1u, 5u})
+        {
+            IntentStore store;
+            ExactFutureIntents(st, stepper, horizon, every, store);
+            v2x.SetStore(&store);
+            PredictedScene scene;
+            v2x.Predict(st, ego, horizon, scene);
+            NS_TEST_ASSERT_MSG_EQ(std::string(scene.GetSource()), "intent-v2x", "source named");
+            NS_TEST_ASSERT_MSG_EQ(scene.GetN(), st.GetN(), "everyone heard is in the window");
+            NS_TEST_ASSERT_MSG_EQ(v2x.GetLastHeard(), st.GetN() - 1, "all but the ego heard");
+            const Trajectory* tr = Find(scene, st.GetId(ego));
+            NS_TEST_ASSERT_MSG_NE(tr, nullptr, "ego predicted");
+            if (!tr || tr->GetN() != ref->GetN())
+            {
+                NS_TEST_ASSERT_MSG_EQ(false, true, "same grid as intent's");
+                continue;
+            }
+            // On the step grid the Intents are the neighbours' states themselves: the ego sees
+            // what intent's ego sees, bit for bit. From 0.5 s points a neighbour is off by at
+            // most 4 mm per m/s^2 of acceleration change within an interval (the Hermite
+            // error, see the manual), a few tenths of m/s^2 here, and the ego's car following
+            // passes on a fraction of it: 0.06 mm measured, 1 mm allowed (linear
+            // interpolation, off by a h^2 / 8, fails it).
+            const double tol = every == 1 ? 1e-9 : 1e-3;
+            for (uint32_t k = 0; k < ref->GetN(); ++k)
+            {
+                const TrajectoryPoint& p = tr->GetPoint(k);
+                const TrajectoryPoint& q = ref->GetPoint(k);
+                NS_TEST_ASSERT_MSG_EQ_TOL(p.s,
+                                          q.s,
+                                          tol,
+                                          "ego position, every " << every << ", k " << k);
+                NS_TEST_ASSERT_MSG_EQ_TOL(p.v,
+                                          q.v,
+                                          tol,
+                                          "ego speed, every " << every << ", k " << k);
+                NS_TEST_ASSERT_MSG_EQ(p.lane, q.lane, "ego lane, every " << every << ", k " << k);
+            }
+            // The neighbours are their Intents.
+            for (uint32_t i = 0; i < st.GetN(); ++i)
+            {
+                if (i == ego)
+                {
+                    continue;
+                }
+                const Trajectory* n = Find(scene, st.GetId(i));
+                const Trajectory* r = Find(reference, st.GetId(i));
+                if (!n || !r)
+                {
+                    NS_TEST_ASSERT_MSG_EQ(false, true, "neighbour " << i << " predicted");
+                    continue;
+                }
+                double s;
+                double v;
+                uint32_t lane;
+                store.Find(st.GetId(i))->intent->At(st.GetTime() + 3.0, s, v, lane);
+                NS_TEST_ASSERT_MSG_EQ_TOL(n->GetPoint(30).s, s, 1e-9, "follows its Intent");
+                if (every == 1)
+                {
+                    NS_TEST_ASSERT_MSG_EQ_TOL(n->GetPoint(30).s,
+                                              r->GetPoint(30).s,
+                                              1e-9,
+                                              "= future");
+                }
+            }
+        }
+    }
+};
+
+/**
+ * \ingroup intent-sharing-tests
+ * \brief Without Intents, what the ego knows of the others is the baseline's.
+ */
+class V2xNoIntentsTestCase : public TestCase
+{
+  public:
+    V2xNoIntentsTestCase()
+        : TestCase("intent-v2x without Intents: the neighbours are the baseline's, at constant "
+                   "speed; Intents of the ego itself and of the other direction are not used")
+    {
+    }
+
+  private:
+    void DoRun() override
+    {
+        // Periodic traffic on both carriageways, the ego in the right lane at the seam; gaps
+        // and speeds such that nobody needs to brake hard (the baseline's world).
+        TrafficState st(RoadGeometry(2000.0, 3, 3.5, 2, true, 3.0));
+        st.SetTypes(Types());
+        auto add = [&st](uint32_t dir, uint32_t lane, double s, double v, uint32_t type) {
+            TrafficState::VehicleInit init;
+            init.id = st.GetN();
+            init.type = type;
+            init.direction = dir;
+            init.lane = lane;
+            init.position = s;
+            init.speed = v;
+            init.desiredSpeed = st.GetTypes()[type].desiredSpeed + 1.0 + init.id % 3;
+            return st.Add(init);
+        };
+        uint32_t ego = 0;
+        for (uint32_t dir = 0; dir < 2; ++dir)
+        {
+            for (uint32_t l = 0; l < 3; ++l)
+            {
+                for (uint32_t k = 0; k < 10; ++k)
+                {
+                    uint32_t type = (l == 0 && k % 4 == 1) ? 1 : 0;
+                    uint32_t i =
+                        add(dir, l, 1790.0 + 70.0 * k + 23.0 * l, 21.0 + 0.3 * (k % 3), type);
+                    if (dir == 0 && l == 0 && k == 3)
+                    {
+                        ego = i;
+                    }
+                }
+            }
+        }
+        TrafficStepper stepper;
+        ConstantSpeedPredictor baseline;
+        PredictedScene expected;
+        baseline.Predict(st, ego, 6.0, expected);
+
+        IntentV2xPredictor v2x(stepper);
+        // Intents the ego must not use: its own, and one from the other carriageway.
+        IntentStore store;
+        store.Add(ReceivedIntent::Create(MakeIntent(st.GetId(ego),
+                                                    st.GetTime(),
+                                                    5.0,
+                                                    ConstantAcceleration(st.GetTime(),
+                                                                         st.GetPosition(ego),
+                                                                         st.GetSpeed(ego),
+                                                                         -3.0,
+                                                                         0.5,
+                                                                         11,
+                                                                         0)),
+                                         st.GetRoad(),
+                                         st.GetTypes()),
+                  st.GetTime());
+        const uint32_t opposite = st.GetN() - 1;
+        MscmMessage other = MakeIntent(st.GetId(opposite),
+                                       st.GetTime(),
+                                       5.0,
+                                       ConstantAcceleration(st.GetTime(),
+                                                            st.GetPosition(opposite),
+                                                            st.GetSpeed(opposite),
+                                                            -3.0,
+                                                            0.5,
+                                                            11,
+                                                            0));
+        other.state.direction = 1;
+        store.Add(ReceivedIntent::Create(other, st.GetRoad(), st.GetTypes()), st.GetTime());
+        NS_TEST_ASSERT_MSG_EQ(store.GetN(), 2u, "both stored");
+        const IntentStore* stores[] = {nullptr, &store};
+        for (const IntentStore* s : stores)
+        {
+            v2x.SetStore(s);
+            PredictedScene scene;
+            v2x.Predict(st, ego, 6.0, scene);
+            NS_TEST_ASSERT_MSG_EQ(scene.GetN(), expected.GetN(), "the baseline's vehicles");
+            NS_TEST_ASSERT_MSG_EQ(v2x.GetLastHeard(), 0u, "nobody heard");
+            for (uint32_t k = 0; k < expected.GetN(); ++k)
+            {
+                const Trajectory& b = expected.GetTrajectory(k);
+                if (b.GetVehicleId() == st.GetId(ego))
+                {
+                    continue; // the ego is driven by its own model, not by the baseline
+                }
+                const Trajectory* n = Find(scene, b.GetVehicleId());
+                if (!n || n->GetN() != b.GetN())
+                {
+                    NS_TEST_ASSERT_MSG_EQ(false, true, "vehicle " << b.GetVehicleId());
+                    continue;
+                }
+                for (uint32_t j = 0; j < b.GetN(); ++j)
+                {
+                    NS_TEST_ASSERT_MSG_EQ_TOL(n->GetPoint(j).s, b.GetPoint(j).s, 1e-9, "s");
+                    NS_TEST_ASSERT_MSG_EQ_TOL(n->GetPoint(j).v, b.GetPoint(j).v, 1e-12, "v");
+                    NS_TEST_ASSERT_MSG_EQ(n->GetPoint(j).lane, b.GetPoint(j).lane, "lane");
+                }
+                const uint32_t type = st.GetType(st.IndexOf(b.GetVehicleId()));
+                NS_TEST_ASSERT_MSG_EQ_TOL(scene.GetDesiredSpeed(scene.Find(b.GetVehicleId())),
+                                          st.GetTypes()[type].desiredSpeed,
+                                          1e-12,
+                                          "a neighbour's desired speed: its class's default");
+            }
+        }
+    }
+};
+
+/**
+ * \ingroup intent-sharing-tests
+ * \brief An Intent older than maxIntentAge is ignored.
+ */
+class V2xStaleIntentTestCase : public TestCase
+{
+  public:
+    V2xStaleIntentTestCase()
+        : TestCase("intent-v2x ignores an Intent older than maxIntentAge")
+    {
+    }
+
+  private:
+    void DoRun() override
+    {
+        TrafficState st = MakeWorld(true);
+        uint32_t ego = AddVehicle(st, 0, 1000.0, 25.0);
+        uint32_t lead = AddVehicle(st, 0, 1100.0, 25.0);
+        for (int k = 0; k < 30; ++k)
+        {
+            TrafficStepper().Step(st); // the clock at 3 s
+        }
+        TrafficStepper stepper;
+        IntentV2xPredictor v2x(stepper); // maxIntentAge 1.5 s
+        for (double age : {1.4, 1.6})
+        {
+            // Planned at now - age: braking at 2 m/s^2 from then on.
+            const double t0 = st.GetTime() - age;
+            const double v0 = st.GetSpeed(lead) + 2.0 * age;
+            const double s0 = st.GetPosition(lead) - v0 * age + age * age;
+            IntentStore store;
+            store.Add(ReceivedIntent::Create(
+                          MakeIntent(st.GetId(lead),
+                                     t0,
+                                     5.0,
+                                     ConstantAcceleration(t0, s0, v0, -2.0, 0.5, 11, 0)),
+                          st.GetRoad(),
+                          st.GetTypes()),
+                      t0 + 0.01);
+            v2x.SetStore(&store);
+            PredictedScene scene;
+            v2x.Predict(st, ego, 5.0, scene);
+            const Trajectory* l = Find(scene, st.GetId(lead));
+            NS_TEST_ASSERT_MSG_NE(l, nullptr, "the leader is sensed in any case");
+            if (!l)
+            {
+                continue;
+            }
+            const double t = 2.0;
+            const double sBraking = st.GetPosition(lead) + st.GetSpeed(lead) * t - t * t;
+            const double sConstant = st.GetPosition(lead) + st.GetSpeed(lead) * t;
+            NS_TEST_ASSERT_MSG_EQ_TOL(l->GetPoint(20).s,
+                                      (age < 1.5 ? sBraking : sConstant),
+                                      1e-6,
+                                      (age < 1.5 ? "fresh: followed" : "stale: constant speed"));
+            NS_TEST_ASSERT_MSG_EQ(v2x.GetLastHeard(), (age < 1.5 ? 1u : 0u), "heard count");
+        }
+    }
+};
+
+/**
+ * \ingroup intent-sharing-tests
+ * \brief The planned trajectory: a straight line alone, braking behind a braking leader.
+ */
+class V2xPlanTestCase : public TestCase
+{
+  public:
+    V2xPlanTestCase()
+        : TestCase("intent-v2x plan: a lone vehicle at its desired speed plans a straight line "
+                   "across the seam; a braking leader's Intent makes the plan brake")
+    {
+    }
+
+  private:
+    void DoRun() override
+    {
+        TrafficStepper stepper;
+        IntentV2xPredictor v2x(stepper);
+        std::vector<MscmTrajectoryPoint> plan;
+
+        // Alone at its desired speed: IDM's free acceleration is zero.
+        TrafficState st = MakeWorld(true);
+        const double v0 = 30.0;
+        uint32_t ego = AddVehicle(st, 0, 4950.0, v0, v0);
+        st.SetClock(12.3, 123);
+        v2x.Plan(st, ego, 5.0, 0.5, plan);
+        NS_TEST_ASSERT_MSG_EQ(plan.size(), 11u, "a point every 0.5 s over 5 s");
+        for (uint32_t k = 0; k < plan.size(); ++k)
+        {
+            NS_TEST_ASSERT_MSG_EQ_TOL(plan[k].t, 12.3 + 0.5 * k, 1e-9, "state clock");
+            NS_TEST_ASSERT_MSG_EQ_TOL(plan[k].s, 4950.0 + v0 * 0.5 * k, 1e-9, "straight line");
+            NS_TEST_ASSERT_MSG_EQ_TOL(plan[k].v, v0, 1e-12, "constant speed");
+            NS_TEST_ASSERT_MSG_EQ(plan[k].lane, 0u, "its lane");
+        }
+
+        // One lane (no escape by a lane change), a leader 60 m ahead at the same speed; the
+        // ego's own desired speed is higher.
+        TrafficState br = MakeWorld(true, 5000.0, 1);
+        ego = AddVehicle(br, 0, 1000.0, 30.0, 36.0);
+        uint32_t lead = AddVehicle(br, 0, 1065.0, 30.0);
+        v2x.SetStore(nullptr);
+        v2x.Plan(br, ego, 5.0, 0.5, plan);
+        const double vUnheard = plan.empty() ? 0.0 : plan.back().v;
+        IntentStore store;
+        store.Add(ReceivedIntent::Create(MakeIntent(br.GetId(lead),
+                                                    br.GetTime(),
+                                                    5.0,
+                                                    ConstantAcceleration(br.GetTime(),
+                                                                         br.GetPosition(lead),
+                                                                         30.0,
+                                                                         -3.0,
+                                                                         0.5,
+                                                                         11,
+                                                                         0)),
+                                         br.GetRoad(),
+                                         br.GetTypes()),
+                  br.GetTime());
+        v2x.SetStore(&store);
+        v2x.Plan(br, ego, 5.0, 0.5, plan);
+        NS_TEST_ASSERT_MSG_EQ(plan.size(), 11u, "11 points");
+        if (plan.size() != 11)
+        {
+            return;
+        }
+        NS_TEST_ASSERT_MSG_GT(vUnheard, 28.0, "unheard leader at constant speed: no braking");
+        // The leader is at 15 m/s at 5 s; IDM follows it with a lag (20.5 m/s measured).
+        NS_TEST_ASSERT_MSG_LT(plan.back().v, 22.0, "heard braking leader: the plan brakes");
+        for (uint32_t k = 1; k < plan.size(); ++k)
+        {
+            NS_TEST_ASSERT_MSG_LT(plan[k].v, plan[k - 1].v + 1e-9, "braking, never speeding up");
+            const double sLead = 1065.0 + 30.0 * 0.5 * k - 1.5 * (0.5 * k) * (0.5 * k);
+            NS_TEST_ASSERT_MSG_GT(sLead - 5.0 - plan[k].s, 2.0, "keeps a gap to the leader");
+            NS_TEST_ASSERT_MSG_EQ(plan[k].lane, 0u, "stays in its lane");
+        }
+    }
+};
+
+/**
+ * \ingroup intent-sharing-tests
+ * \brief Over-the-air intent sharing suite.
+ */
+class IntentV2xTestSuite : public TestSuite
+{
+  public:
+    IntentV2xTestSuite()
+        : TestSuite("intent-sharing-intent-v2x", UNIT)
+    {
+        AddTestCase(new ReceivedIntentTestCase, TestCase::QUICK);
+        AddTestCase(new IntentStoreTestCase, TestCase::QUICK);
+        AddTestCase(new V2xExactIntentsTestCase, TestCase::QUICK);
+        AddTestCase(new V2xNoIntentsTestCase, TestCase::QUICK);
+        AddTestCase(new V2xStaleIntentTestCase, TestCase::QUICK);
+        AddTestCase(new V2xPlanTestCase, TestCase::QUICK);
+    }
+};
+
+static IntentV2xTestSuite g_intentV2xTestSuite; //!< Static variable for registration
