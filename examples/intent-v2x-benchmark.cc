@@ -299,10 +299,11 @@ main(int argc, char* argv[])
     }
 
     const double vehicleSeconds = static_cast<double>(plans) * refresh;
-    std::cout << std::fixed << std::setprecision(4) << "intent-v2x-benchmark: density " << density
-              << " veh/km/lane, " << n << " vehicles, " << seconds << " simulated s after "
-              << warmup << " s; Intents every " << refresh << " s heard within " << range
-              << " m; predictions every " << check << " s over " << horizon << " s\n"
+    std::cout << "intent-v2x-benchmark: density " << density << " veh/km/lane, " << n
+              << " vehicles, " << seconds << " simulated s after " << warmup << " s; Intents every "
+              << refresh << " s heard within " << range << " m; predictions every " << check
+              << " s over " << horizon << " s\n"
+              << std::fixed << std::setprecision(4)
               << "  intent       predictions: " << tIntent / seconds << " wall s per simulated s ("
               << 1e6 * tIntent / predictions << " us each, window " << std::setprecision(1)
               << static_cast<double>(windowIntent) / predictions << " vehicles)\n"

@@ -416,10 +416,9 @@ class V2xExactIntentsTestCase : public TestCase
             // On the step grid the Intents are the neighbours' states themselves: the ego sees
             // what intent's ego sees, bit for bit. From 0.5 s points a neighbour is off by at
             // most 4 mm per m/s^2 of acceleration change within an interval (the Hermite
-            // error, see the manual), a few tenths of m/s^2 here, and the ego's car following
-            // passes on a fraction of it: 0.06 mm measured, 1 mm allowed (linear
-            // interpolation, off by a h^2 / 8, fails it).
-            const double tol = every == 1 ? 1e-9 : 1e-3;
+            // error, see the manual), and the ego's car following passes on a fraction of it:
+            // 0.056 mm measured here; linear interpolation gives 0.25 mm and fails.
+            const double tol = every == 1 ? 1e-9 : 1e-4;
             for (uint32_t k = 0; k < ref->GetN(); ++k)
             {
                 const TrajectoryPoint& p = tr->GetPoint(k);
