@@ -466,6 +466,104 @@ class V2xExactIntentsTestCase : public TestCase
 
 /**
  * \ingroup intent-sharing-tests
+ * \brief Lane changes taken in the same step as the ego's decision are seen in the world's
+ * order: those of lower identifiers before it, those of higher identifiers after it.
+ */
+class V2xSameStepTestCase : public TestCase
+{
+  public:
+    V2xSameStepTestCase()
+        : TestCase("intent-v2x sees same-step lane changes of the others in identifier order, "
+                   "as the traffic takes them")
+    {
+    }
+
+  private:
+    /**
+     * \brief Runs intent and intent-v2x (exact Intents on the step grid) for the ego.
+     * \param st the world
+     * \param ego the ego
+     * \param other the vehicle whose lane change at 1 s interferes
+     * \param otherFrom its lane before
+     * \param otherTo its lane after
+     * \param what label
+     */
+    void Check(const TrafficState& st,
+               uint32_t ego,
+               uint32_t other,
+               uint32_t otherFrom,
+               uint32_t otherTo,
+               const std::string& what)
+    {
+        TrafficStepper stepper;
+        IntentPredictor intent(stepper, 2000.0, 8);
+        PredictedScene reference;
+        intent.Predict(st, ego, 3.0, reference);
+        const Trajectory* o = Find(reference, st.GetId(other));
+        const Trajectory* r = Find(reference, st.GetId(ego));
+        if (!o || !r || o->GetN() < 11 || r->GetN() < 11)
+        {
+            NS_TEST_ASSERT_MSG_EQ(false, true, what << ": predicted");
+            return;
+        }
+        // The scenario holds: the other vehicle changes lanes at the ego's decision step.
+        NS_TEST_ASSERT_MSG_EQ(o->GetPoint(9).lane, otherFrom, what << ": before");
+        NS_TEST_ASSERT_MSG_EQ(o->GetPoint(10).lane, otherTo, what << ": changes at 1 s");
+        IntentStore store;
+        ExactFutureIntents(st, stepper, 3.0, 1, store);
+        IntentV2xPredictor::Config config;
+        config.dPred = 2000.0;
+        config.behind = 8;
+        IntentV2xPredictor v2x(stepper, config);
+        v2x.SetStore(&store);
+        PredictedScene scene;
+        v2x.Predict(st, ego, 3.0, scene);
+        const Trajectory* tr = Find(scene, st.GetId(ego));
+        if (!tr || tr->GetN() != r->GetN())
+        {
+            NS_TEST_ASSERT_MSG_EQ(false, true, what << ": same grid");
+            return;
+        }
+        for (uint32_t k = 0; k < r->GetN(); ++k)
+        {
+            NS_TEST_ASSERT_MSG_EQ(tr->GetPoint(k).lane, r->GetPoint(k).lane, what << ", k " << k);
+            NS_TEST_ASSERT_MSG_EQ_TOL(tr->GetPoint(k).s,
+                                      r->GetPoint(k).s,
+                                      1e-9,
+                                      what << ", k " << k);
+        }
+    }
+
+    void DoRun() override
+    {
+        // A: the ego, behind a slow truck in lane 0, would move to lane 1 at 1 s; a car in
+        // lane 2 alongside it moves right into lane 1 at the same step. With the lower
+        // identifier the car goes first and the ego's change is unsafe.
+        {
+            TrafficState st = MakeWorld(false, 20000.0);
+            uint32_t car = AddVehicle(st, 2, 1003.0, 30.0);
+            AddVehicle(st, 0, 1060.0, 20.0, -1.0, 1);
+            uint32_t ego = AddVehicle(st, 0, 1000.0, 30.0, 36.0);
+            Check(st, ego, car, 2, 1, "a lower identifier merging into the target lane");
+        }
+        // B: the ego behind a truck, lane 1 more attractive; a faster car alongside it in
+        // lane 1 leaves to lane 2 at 1 s to pass the truck ahead of it (which a car beside it
+        // keeps from moving right). With the higher identifier the car goes after the ego's
+        // decision, which still sees it alongside.
+        {
+            TrafficState st = MakeWorld(false, 20000.0);
+            AddVehicle(st, 0, 1050.0, 19.0, -1.0, 1);
+            uint32_t ego = AddVehicle(st, 0, 1000.0, 20.0, 36.0);
+            AddVehicle(st, 1, 1100.0, 19.0, -1.0, 1);
+            AddVehicle(st, 0, 1102.0, 19.0);
+            uint32_t car = AddVehicle(st, 1, 998.0, 25.0, 40.0);
+            Check(st, ego, car, 1, 2, "a higher identifier leaving the target lane");
+        }
+    }
+};
+
+/**
+ * \ingroup intent-sharing-tests
  * \brief Without Intents, what the ego knows of the others is the baseline's.
  */
 class V2xNoIntentsTestCase : public TestCase
@@ -734,6 +832,7 @@ class IntentV2xTestSuite : public TestSuite
         AddTestCase(new ReceivedIntentTestCase, TestCase::QUICK);
         AddTestCase(new IntentStoreTestCase, TestCase::QUICK);
         AddTestCase(new V2xExactIntentsTestCase, TestCase::QUICK);
+        AddTestCase(new V2xSameStepTestCase, TestCase::QUICK);
         AddTestCase(new V2xNoIntentsTestCase, TestCase::QUICK);
         AddTestCase(new V2xStaleIntentTestCase, TestCase::QUICK);
         AddTestCase(new V2xPlanTestCase, TestCase::QUICK);
