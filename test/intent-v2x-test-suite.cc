@@ -536,12 +536,12 @@ class V2xSameStepTestCase : public TestCase
 
     void DoRun() override
     {
-        // A: the ego, behind a slow truck in lane 0, would move to lane 1 at 1 s; a car in
-        // lane 2 alongside it moves right into lane 1 at the same step. With the lower
-        // identifier the car goes first and the ego's change is unsafe.
+        // A: the ego, braking behind a slow truck in lane 0, would move to lane 1 at 1 s; a
+        // slower car in lane 2, alongside it by then, moves right into lane 1 at the same
+        // step. With the lower identifier the car goes first and the ego's change is unsafe.
         {
             TrafficState st = MakeWorld(false, 20000.0);
-            uint32_t car = AddVehicle(st, 2, 1003.0, 30.0);
+            uint32_t car = AddVehicle(st, 2, 1000.0, 24.0);
             AddVehicle(st, 0, 1060.0, 20.0, -1.0, 1);
             uint32_t ego = AddVehicle(st, 0, 1000.0, 30.0, 36.0);
             Check(st, ego, car, 2, 1, "a lower identifier merging into the target lane");
