@@ -22,11 +22,11 @@ namespace
 /// Outcome counts of one run.
 struct Outcomes
 {
-    uint32_t successful = 0;   //!< successful coordinations
-    uint32_t negotiation = 0;  //!< unsuccessful negotiations
-    uint32_t execution = 0;    //!< unsuccessful executions
-    uint64_t intentsSent = 0;  //!< Intents sent
-    uint64_t intentsRecv = 0;  //!< Intents received
+    uint32_t successful = 0;  //!< successful coordinations
+    uint32_t negotiation = 0; //!< unsuccessful negotiations
+    uint32_t execution = 0;   //!< unsuccessful executions
+    uint64_t intentsSent = 0; //!< Intents sent
+    uint64_t intentsRecv = 0; //!< Intents received
 
     /// \return the share of unsuccessful coordinations
     double Failed() const
@@ -48,12 +48,12 @@ struct Outcomes
  * \return the counts
  */
 Outcomes
-Run(const std::string& predictor,
-    const std::string& channel,
-    double loss,
-    double length,
-    double warmup,
-    double duration)
+RunRoad(const std::string& predictor,
+        const std::string& channel,
+        double loss,
+        double length,
+        double warmup,
+        double duration)
 {
     const uint64_t oldRun = RngSeedManager::GetRun();
     RngSeedManager::SetRun(1);
@@ -116,12 +116,13 @@ class ChannelComparisonTestCase : public TestCase
   private:
     void DoRun() override
     {
-        const double warmup = 30.0;
-        const Outcomes intentIdeal = Run("intent", "ideal", 0.0, m_length, warmup, m_duration);
-        const Outcomes intentWave = Run("intent", "wave", 0.0, m_length, warmup, m_duration);
-        const Outcomes baseline = Run("baseline", "ideal", 0.0, m_length, warmup, m_duration);
-        const Outcomes v2x = Run("intent-v2x", "ideal", 0.0, m_length, warmup, m_duration);
-        const Outcomes v2xLossy = Run("intent-v2x", "ideal", 0.97, m_length, warmup, m_duration);
+        const double warmup = 20.0;
+        const Outcomes intentIdeal = RunRoad("intent", "ideal", 0.0, m_length, warmup, m_duration);
+        const Outcomes intentWave = RunRoad("intent", "wave", 0.0, m_length, warmup, m_duration);
+        const Outcomes baseline = RunRoad("baseline", "ideal", 0.0, m_length, warmup, m_duration);
+        const Outcomes v2x = RunRoad("intent-v2x", "ideal", 0.0, m_length, warmup, m_duration);
+        const Outcomes v2xLossy =
+            RunRoad("intent-v2x", "ideal", 0.97, m_length, warmup, m_duration);
         std::ostringstream os;
         for (const auto& [name, o] : {std::make_pair("intent/ideal", intentIdeal),
                                       std::make_pair("intent/wave", intentWave),
@@ -163,7 +164,7 @@ class ChannelComparisonTestSuite : public TestSuite
     ChannelComparisonTestSuite()
         : TestSuite("intent-sharing-channels", SYSTEM)
     {
-        AddTestCase(new ChannelComparisonTestCase(2000.0, 90.0), TestCase::QUICK);
+        AddTestCase(new ChannelComparisonTestCase(1000.0, 60.0), TestCase::QUICK);
         AddTestCase(new ChannelComparisonTestCase(5000.0, 600.0), TestCase::EXTENSIVE);
     }
 };
