@@ -31,6 +31,7 @@ set(intent_sharing_sources
 )
 
 set(intent_sharing_headers
+    model/no-vehicle.h
     model/road-geometry.h
     model/vehicle-params.h
     model/acceleration-profile.h

@@ -207,7 +207,9 @@ main(int argc, char* argv[])
                   << "\n";
     }
     std::cout << "lane changes per vehicle-hour: " << traffic->GetLaneChangeCount() / vehicleHours
-              << "\n";
+              << "\n"
+              << "overlaps (vehicle pairs of a lane, over every step since the start; must be 0): "
+              << traffic->GetOverlapCount() << "\n";
 
     // Coordinations triggered after the warm-up and ended before the end of the run.
     uint32_t ok = 0;

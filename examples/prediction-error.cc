@@ -123,14 +123,17 @@ main(int argc, char* argv[])
             {
                 continue;
             }
-            TrajectoryPredictor::NearestNeighbours(state, ego, neighbours);
+            TrajectoryPredictor::NearestNeighbours(state,
+                                                   ego,
+                                                   TrajectoryPredictor::STUDY,
+                                                   neighbours);
             for (size_t p = 0; p < predictors.size(); ++p)
             {
                 predictors[p].predictor->Predict(state, ego, horizons, scene);
                 for (uint32_t i : neighbours)
                 {
                     uint32_t k = scene.Find(state.GetId(i));
-                    if (k == 0xffffffffu)
+                    if (k == NO_VEHICLE)
                     {
                         continue;
                     }

@@ -63,7 +63,7 @@ main(int argc, char* argv[])
     double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     double updates = static_cast<double>(steps) * state.GetN();
     std::cout << "vehicles " << state.GetN() << ", steps " << steps << ", lane changes " << changes
-              << ", wall " << wall << " s\n"
+              << ", overlaps " << stepper.GetOverlapCount() << ", wall " << wall << " s\n"
               << "vehicle updates per second: " << updates / wall << "\n"
               << "simulated seconds per wall second: " << seconds / wall << std::endl;
     return 0;

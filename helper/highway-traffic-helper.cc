@@ -9,7 +9,6 @@
 #include "ns3/log.h"
 
 #include <iostream>
-#include <stdexcept>
 
 namespace ns3
 {
@@ -47,15 +46,18 @@ HighwayTrafficHelper::Create(int64_t stream) const
 Ptr<HighwayTraffic>
 HighwayTrafficHelper::CreateOrReport(const std::string& program, int64_t stream) const
 {
-    try
+    Ptr<HighwayTraffic> traffic = m_factory.Create<HighwayTraffic>();
+    if (stream >= 0)
     {
-        return stream < 0 ? Create() : Create(stream);
+        traffic->AssignStreams(stream);
     }
-    catch (const std::invalid_argument& e)
+    const std::string error = traffic->TryPopulate();
+    if (!error.empty())
     {
-        std::cerr << program << ": " << e.what() << std::endl;
+        std::cerr << program << ": " << error << std::endl;
         return nullptr;
     }
+    return traffic;
 }
 
 NodeContainer

@@ -38,8 +38,8 @@ class HighwayTrafficHelper
     void SetTrafficAttribute(const std::string& name, const AttributeValue& value);
 
     /**
-     * \brief Creates the traffic and populates the road (throws std::invalid_argument on
-     * impossible values: the message says which).
+     * \brief Creates the traffic and populates the road (aborts on impossible values with a
+     * message that says which; programs use CreateOrReport).
      * \return the traffic
      */
     Ptr<HighwayTraffic> Create() const;

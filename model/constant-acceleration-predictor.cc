@@ -7,8 +7,10 @@
 namespace ns3
 {
 
-ConstantAccelerationPredictor::ConstantAccelerationPredictor(uint32_t samples, double period)
-    : ConstantSpeedPredictor(period),
+ConstantAccelerationPredictor::ConstantAccelerationPredictor(uint32_t samples,
+                                                             double period,
+                                                             NeighbourSet set)
+    : ConstantSpeedPredictor(period, set),
       m_samples(samples),
       m_period(period)
 {

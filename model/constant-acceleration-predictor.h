@@ -24,8 +24,11 @@ class ConstantAccelerationPredictor : public ConstantSpeedPredictor
      * \param samples speed samples used for the estimate
      * \param period time between samples and between trajectory points [s] (the traffic's
      * time step: one sample per step)
+     * \param set the neighbours it knows (default: the study's)
      */
-    explicit ConstantAccelerationPredictor(uint32_t samples = 10, double period = 0.1);
+    explicit ConstantAccelerationPredictor(uint32_t samples = 10,
+                                           double period = 0.1,
+                                           NeighbourSet set = STUDY);
 
     const char* GetName() const override
     {

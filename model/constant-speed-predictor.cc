@@ -18,7 +18,7 @@ ConstantSpeedPredictor::Predict(const TrafficState& world,
     const double dt = m_timeStep;
     const auto steps = static_cast<uint32_t>(std::lround(horizon / dt));
     scene.Reset(world.GetRoad(), world.GetId(ego), world.GetTime(), dt, GetName());
-    NearestNeighbours(world, ego, m_neighbours);
+    NearestNeighbours(world, ego, m_set, m_neighbours);
     for (uint32_t i : m_neighbours)
     {
         Trajectory& tr = scene.Add(world.GetId(i),

@@ -14,15 +14,26 @@ namespace ns3
 
 /**
  * \brief The study's baseline ("baseline"): the ego and its nearest neighbours keep their
- * current speed and lane.
+ * current speed and lane. It knows of each of them the position, speed, lane and length (its
+ * class), as sensors or CAMs give them.
  */
 class ConstantSpeedPredictor : public TrajectoryPredictor
 {
   public:
-    /// \param timeStep time between trajectory points [s] (the traffic's time step)
-    explicit ConstantSpeedPredictor(double timeStep = 0.1)
-        : m_timeStep(timeStep)
+    /**
+     * \param timeStep time between trajectory points [s] (the traffic's time step)
+     * \param set the neighbours it knows (default: the study's)
+     */
+    explicit ConstantSpeedPredictor(double timeStep = 0.1, NeighbourSet set = STUDY)
+        : m_timeStep(timeStep),
+          m_set(set)
     {
+    }
+
+    /// \return the neighbours it knows
+    NeighbourSet GetNeighbourSet() const
+    {
+        return m_set;
     }
 
     const char* GetName() const override
@@ -49,6 +60,7 @@ class ConstantSpeedPredictor : public TrajectoryPredictor
 
   private:
     double m_timeStep;                  //!< time between points [s]
+    NeighbourSet m_set;                 //!< the neighbours it knows
     std::vector<uint32_t> m_neighbours; //!< scratch
 };
 

@@ -42,8 +42,9 @@ CoordinationController::GetTypeId()
                           MakeDoubleAccessor(&CoordinationController::m_dPred),
                           MakeDoubleChecker<double>(0.0))
             .AddAttribute("WindowBehind",
-                          "Intent predictor: vehicles kept behind the ego in each lane",
-                          UintegerValue(2),
+                          "Intent predictor: vehicles kept behind the ego in each lane (the "
+                          "study's 'vehicles immediately behind': 1; 2 was the earlier default)",
+                          UintegerValue(1),
                           MakeUintegerAccessor(&CoordinationController::m_behind),
                           MakeUintegerChecker<uint32_t>())
             .AddAttribute("HistorySamples",
@@ -127,6 +128,46 @@ CoordinationController::GetTypeId()
                           DoubleValue(0.3),
                           MakeDoubleAccessor(&CoordinationController::m_prefilterMargin),
                           MakeDoubleChecker<double>(0.0))
+            .AddAttribute("Neighbours",
+                          "Baselines: the vehicles they know (study: the ego, its leader and "
+                          "follower in its lane and in each adjacent lane; extended: also the "
+                          "follower of each adjacent-lane follower)",
+                          EnumValue(TrajectoryPredictor::STUDY),
+                          MakeEnumAccessor(&CoordinationController::m_neighbours),
+                          MakeEnumChecker(TrajectoryPredictor::STUDY,
+                                          "study",
+                                          TrajectoryPredictor::EXTENDED,
+                                          "extended"))
+            .AddAttribute("NeighbourModel",
+                          "Trigger: the driving model it assumes for the ego's neighbours "
+                          "(class-defaults: the class mean desired speed, as a sensor cannot "
+                          "read a driver's; true-values: each vehicle's own)",
+                          EnumValue(LaneChangeTrigger::CLASS_DEFAULTS),
+                          MakeEnumAccessor(&CoordinationController::m_neighbourModel),
+                          MakeEnumChecker(LaneChangeTrigger::CLASS_DEFAULTS,
+                                          "class-defaults",
+                                          LaneChangeTrigger::TRUE_VALUES,
+                                          "true-values"))
+            .AddAttribute("WindowEdge",
+                          "Intent predictor: how the edge vehicle beyond DPred moves (braking: "
+                          "constant speed unless it must brake harder than comfortably; "
+                          "constant-speed: never brakes)",
+                          EnumValue(IntentPredictor::EDGE_BRAKING),
+                          MakeEnumAccessor(&CoordinationController::m_windowEdge),
+                          MakeEnumChecker(IntentPredictor::EDGE_BRAKING,
+                                          "braking",
+                                          IntentPredictor::EDGE_CONSTANT_SPEED,
+                                          "constant-speed"))
+            .AddAttribute("WindowRear",
+                          "Intent predictor: how the rearmost window member of each lane moves "
+                          "(model: the driving model, empty road behind it; constant-speed: "
+                          "an edge vehicle like the one beyond DPred)",
+                          EnumValue(IntentPredictor::REAR_MODEL),
+                          MakeEnumAccessor(&CoordinationController::m_windowRear),
+                          MakeEnumChecker(IntentPredictor::REAR_MODEL,
+                                          "model",
+                                          IntentPredictor::REAR_CONSTANT_SPEED,
+                                          "constant-speed"))
             .AddTraceSource("CoordinationStarted",
                             "The trigger fired: a coordination starts negotiating",
                             MakeTraceSourceAccessor(&CoordinationController::m_startedTrace),
@@ -190,17 +231,23 @@ CoordinationController::Install(Ptr<HighwayTraffic> traffic)
     switch (m_predictor)
     {
     case BASELINE:
-        predictor = std::make_unique<ConstantSpeedPredictor>(dt);
+        predictor = std::make_unique<ConstantSpeedPredictor>(dt, m_neighbours);
         break;
     case BASELINE_CA:
-        predictor = std::make_unique<ConstantAccelerationPredictor>(m_historySamples, dt);
+        predictor =
+            std::make_unique<ConstantAccelerationPredictor>(m_historySamples, dt, m_neighbours);
         break;
-    case INTENT:
-        predictor = std::make_unique<IntentPredictor>(traffic->GetStepper(), m_dPred, m_behind);
+    case INTENT: {
+        auto intent = std::make_unique<IntentPredictor>(traffic->GetStepper(), m_dPred, m_behind);
+        intent->SetEdgeMotion(m_windowEdge);
+        intent->SetRearMotion(m_windowRear);
+        predictor = std::move(intent);
         break;
+    }
     }
     LaneChangeTrigger::Config tc;
     tc.benefit = m_benefit;
+    tc.neighbourModel = m_neighbourModel;
     tc.overtakingOnly = m_directions == OVERTAKING;
     tc.window = m_window.GetSeconds();
     tc.rvDeceleration = m_rvDeceleration;

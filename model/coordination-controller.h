@@ -8,6 +8,9 @@
 #include "coordination-manager.h"
 #include "coordination-record.h"
 #include "highway-traffic.h"
+#include "intent-predictor.h"
+#include "lane-change-trigger.h"
+#include "trajectory-predictor.h"
 
 #include "ns3/nstime.h"
 #include "ns3/object.h"
@@ -123,6 +126,12 @@ class CoordinationController : public Object
     bool m_prefilter;              //!< cheap pre-filter
     double m_prefilterRange;       //!< pre-filter range [m]
     double m_prefilterMargin;      //!< pre-filter margin [m/s^2]
+
+    // What each predictor and the trigger may know (issue 9).
+    TrajectoryPredictor::NeighbourSet m_neighbours;     //!< baselines: neighbours known
+    LaneChangeTrigger::NeighbourModel m_neighbourModel; //!< trigger: neighbours' model
+    IntentPredictor::EdgeMotion m_windowEdge;           //!< intent: edge vehicle motion
+    IntentPredictor::RearMotion m_windowRear;           //!< intent: rearmost member motion
 
     TracedCallback<const CoordinationRecord&> m_startedTrace; //!< coordination triggered
     TracedCallback<const CoordinationRecord&> m_endedTrace;   //!< coordination ended

@@ -16,7 +16,6 @@
 
 #include <cmath>
 #include <sstream>
-#include <stdexcept>
 #include <string>
 
 namespace ns3
@@ -302,25 +301,35 @@ HighwayTraffic::BuildConfig() const
 void
 HighwayTraffic::Populate()
 {
-    NS_LOG_FUNCTION(this);
-    RoadGeometry road(m_length, m_lanes, m_laneWidth, m_directions, true, m_medianWidth);
-    std::vector<VehicleParams> types = BuildTypes();
-    m_stepper.SetConfig(BuildConfig());
-    m_state.Reset(road);
-    m_state.SetTypes(types);
-    m_obstacleId = TrafficState::NONE;
-    m_laneChanges = 0;
-    m_stepper.ResetCrossings();
+    const std::string error = TryPopulate();
+    NS_ABORT_MSG_IF(!error.empty(), "HighwayTraffic: " << error);
+}
 
+std::string
+HighwayTraffic::TryPopulate()
+{
+    NS_LOG_FUNCTION(this);
     auto num = [](double x) {
         std::ostringstream o;
         o << x;
         return o.str();
     };
+    // Everything is checked before anything changes: a refused population leaves the traffic
+    // as it was.
+    std::string error =
+        RoadGeometry::Check(m_length, m_lanes, m_laneWidth, m_directions, m_medianWidth);
+    if (error.empty())
+    {
+        error = TrafficStepper::Check(BuildConfig());
+    }
+    if (!error.empty())
+    {
+        return error;
+    }
+    std::vector<VehicleParams> types = BuildTypes();
     if (!(m_density > 0.0))
     {
-        throw std::invalid_argument("density must be > 0 vehicles/km/lane (got " + num(m_density) +
-                                    ")");
+        return "density must be > 0 vehicles/km/lane (got " + num(m_density) + ")";
     }
     const double spacing = 1000.0 / m_density;
     const double needed =
@@ -328,16 +337,15 @@ HighwayTraffic::Populate()
                  m_truckShare > 0.0 ? types[1].length + types[1].minimumGap : 0.0);
     if (spacing < needed)
     {
-        throw std::invalid_argument("density " + num(m_density) +
-                                    " vehicles/km/lane does not fit: " + num(spacing) +
-                                    " m per vehicle, at least " + num(needed) +
-                                    " m needed (length plus minimum gap); the maximum is " +
-                                    num(std::floor(1000.0 / needed * 10.0) / 10.0));
+        return "density " + num(m_density) + " vehicles/km/lane does not fit: " + num(spacing) +
+               " m per vehicle, at least " + num(needed) +
+               " m needed (length plus minimum gap); the maximum is " +
+               num(std::floor(1000.0 / needed * 10.0) / 10.0);
     }
     const auto perLane = static_cast<uint32_t>(std::lround(m_density * m_length / 1000.0));
     if (perLane == 0)
     {
-        throw std::invalid_argument("density too low for a single vehicle per lane");
+        return "density too low for a single vehicle per lane";
     }
     const uint32_t truckLanes = std::min(m_truckHighest + 1, m_lanes);
     // Trucks only use the lanes up to HighestLane: concentrate the share there.
@@ -345,9 +353,17 @@ HighwayTraffic::Populate()
     if (m_obstacle &&
         (m_obstacleLane >= m_lanes || m_obstacleDirection >= m_directions || m_lanes < 2))
     {
-        throw std::invalid_argument("the obstacle must be in an existing lane of a road with at "
-                                    "least two lanes per direction");
+        return "the obstacle must be in an existing lane of a road with at least two lanes per "
+               "direction";
     }
+    RoadGeometry road(m_length, m_lanes, m_laneWidth, m_directions, true, m_medianWidth);
+    m_stepper.SetConfig(BuildConfig());
+    m_stepper.ResetOverlapCount();
+    m_state.Reset(road);
+    m_state.SetTypes(types);
+    m_obstacleId = TrafficState::NONE;
+    m_laneChanges = 0;
+    m_stepper.ResetCrossings();
     const double laneSpacing = m_length / perLane;
     const uint32_t decisionSteps = m_stepper.GetDecisionSteps();
 
@@ -454,6 +470,24 @@ HighwayTraffic::Populate()
     m_state.SortLanes();
     m_models.assign(m_state.GetN(), nullptr);
     NS_LOG_INFO("populated " << m_state.GetN() << " vehicles");
+    return "";
+}
+
+std::string
+HighwayTraffic::DescribeFirstOverlap() const
+{
+    uint64_t step = 0;
+    uint32_t rear = 0;
+    uint32_t front = 0;
+    if (!m_stepper.GetFirstOverlap(step, rear, front))
+    {
+        return "no overlap";
+    }
+    std::ostringstream o;
+    o << "vehicles " << rear << " (rear) and " << front << " overlap after step " << step
+      << " (t = " << step * m_timeStep.GetSeconds() << " s); " << m_stepper.GetOverlapCount()
+      << " overlapping pairs so far";
+    return o.str();
 }
 
 uint32_t
@@ -494,6 +528,8 @@ void
 HighwayTraffic::DoStep()
 {
     m_stepper.Step(m_state);
+    // A debug build stops at the first overlap; an optimized one counts them (reported).
+    NS_ASSERT_MSG(m_stepper.GetOverlapCount() == 0, DescribeFirstOverlap());
     for (const auto& c : m_stepper.GetLaneChanges())
     {
         ++m_laneChanges;

@@ -17,6 +17,7 @@
 #include "ns3/traced-callback.h"
 #include "ns3/vector.h"
 
+#include <string>
 #include <vector>
 
 namespace ns3
@@ -68,9 +69,17 @@ class HighwayTraffic : public Object
 
     /**
      * \brief Places the vehicles (density, truck share, desired speeds, lanes, obstacle) with
-     * this object's random variables. Throws std::invalid_argument on impossible values.
+     * this object's random variables. Aborts (NS_ABORT_MSG) with the message of
+     * TryPopulate() on impossible values.
      */
     void Populate();
+
+    /**
+     * \brief The checked alternative to Populate(), for programs that report bad input.
+     * \return an empty string on success; else what is wrong (the attribute and the allowed
+     * range), and the traffic is left as it was
+     */
+    std::string TryPopulate();
 
     /**
      * \brief Assigns fixed random variable streams.
@@ -184,6 +193,20 @@ class HighwayTraffic : public Object
 
     /// \brief Sets the lane-change and seam-crossing counters to zero (end of a warm-up).
     void ResetCounters();
+
+    /**
+     * \brief The run-time safety invariant: overlapping pairs of vehicles of a lane seen by
+     * the steps since the population (not reset by ResetCounters). A debug build
+     * (NS3_ASSERT_ENABLE) stops at the first; 0 in a valid run.
+     * \return the count (TrafficStepper::GetOverlapCount)
+     */
+    uint64_t GetOverlapCount() const
+    {
+        return m_stepper.GetOverlapCount();
+    }
+
+    /// \return a sentence naming the first overlap and when it happened (or "no overlap")
+    std::string DescribeFirstOverlap() const;
 
     /**
      * \param id vehicle identifier

@@ -24,8 +24,11 @@ IntentPredictor::Predict(const TrafficState& world,
                          double horizon,
                          PredictedScene& scene)
 {
-    // Same settings as the traffic now (a controller may have changed them since).
-    m_stepper.SetConfig(m_source->GetConfig());
+    // Same settings as the traffic now (a controller may have changed them since); only the
+    // edge vehicles, which the traffic does not have, follow the predictor's own rule.
+    TrafficStepper::Config config = m_source->GetConfig();
+    config.frozenBrake = m_edgeBrakes;
+    m_stepper.SetConfig(config);
     const RoadGeometry& road = world.GetRoad();
     const uint32_t lanes = road.GetLanesPerDirection();
     const uint32_t dir = world.GetDirection(ego);
@@ -74,15 +77,23 @@ IntentPredictor::Predict(const TrafficState& world,
             }
         }
         uint32_t back = world.FollowerAt(gl, sEgo, ego);
+        bool closed = false;
+        size_t rear = m_indices.size();
         for (uint32_t c = 0; c < m_behind && back != TrafficState::NONE; ++c)
         {
             if (std::find(m_indices.begin(), m_indices.end(), back) != m_indices.end())
             {
+                closed = true; // the window went round the ring: no road beyond it here
                 break;
             }
+            rear = m_indices.size();
             m_indices.push_back(back);
             m_edge.push_back(0);
             back = world.Follower(back);
+        }
+        if (m_rearFrozen && !closed && rear < m_indices.size() && m_indices[rear] != ego)
+        {
+            m_edge[rear] = 1;
         }
     }
     // Ascending world index (= identifier order): the lane-change decisions of the window

@@ -19,12 +19,14 @@ namespace ns3
  * traffic's own driving model (TrafficStepper, the very code that moves the vehicles) on a
  * window of the world.
  *
- * The window holds the ego, the nearest vehicles behind it in each lane of its direction (two
- * per lane by default) and every vehicle ahead up to dPred; the first vehicle beyond dPred in
- * each lane is kept at constant speed (frozen), as the study extrapolates the window's edge.
- * The copy keeps the world's road, clock, lane-change phases, imposed profiles and directed
- * lane changes, so that without influence from outside the window the forecast is the
- * traffic's future. Allocation-free after the first calls.
+ * The window holds the ego, the vehicles immediately behind it in each lane of its direction
+ * (one per lane by default) and every vehicle ahead up to dPred; the first vehicle beyond
+ * dPred in each lane is extrapolated at constant speed (frozen), as the study extrapolates the
+ * window's edge; by default it still brakes when a vehicle changes lanes in front of it
+ * (SetEdgeMotion). Behind the rearmost members the road is empty unless SetRearMotion makes
+ * them edge vehicles too. The copy keeps the world's road, clock, lane-change phases, imposed
+ * profiles and directed lane changes, so that without influence from outside the window the
+ * forecast is the traffic's future. Allocation-free after the first calls.
  */
 class IntentPredictor : public TrajectoryPredictor
 {
@@ -35,7 +37,7 @@ class IntentPredictor : public TrajectoryPredictor
      * \param dPred window length ahead of the ego [m]
      * \param behind vehicles kept behind the ego in each lane
      */
-    IntentPredictor(const TrafficStepper& stepper, double dPred = 500.0, uint32_t behind = 2);
+    IntentPredictor(const TrafficStepper& stepper, double dPred = 500.0, uint32_t behind = 1);
 
     const char* GetName() const override
     {
@@ -65,11 +67,50 @@ class IntentPredictor : public TrajectoryPredictor
         return m_window.GetN();
     }
 
+    /// How the edge vehicle beyond dPred moves.
+    enum EdgeMotion : uint8_t
+    {
+        /// Constant speed, unless the driving model asks for more than comfortable braking
+        /// (a member changed lanes in front of it): it never drives into a member.
+        EDGE_BRAKING = 0,
+        /// Constant speed whatever happens (TrafficStepper::Config::frozenBrake false).
+        EDGE_CONSTANT_SPEED = 1,
+    };
+
+    /// How the rearmost window member of each lane moves.
+    enum RearMotion : uint8_t
+    {
+        /// It runs the driving model, with empty road behind it.
+        REAR_MODEL = 0,
+        /// It is an edge vehicle too, moving as EdgeMotion says and changing no lane.
+        REAR_CONSTANT_SPEED = 1,
+    };
+
+    /// \param motion how the edge vehicle beyond dPred moves (default EDGE_BRAKING)
+    void SetEdgeMotion(EdgeMotion motion)
+    {
+        m_edgeBrakes = motion == EDGE_BRAKING;
+    }
+
+    /// \param motion how the rearmost member of each lane moves (default REAR_MODEL)
+    void SetRearMotion(RearMotion motion)
+    {
+        m_rearFrozen = motion == REAR_CONSTANT_SPEED;
+    }
+
+    /// \return overlaps inside the forecast windows so far (0 unless the edge never brakes)
+    uint64_t GetWindowOverlapCount() const
+    {
+        return m_stepper.GetOverlapCount();
+    }
+
   private:
     const TrafficStepper* m_source;  //!< the traffic's stepper
     TrafficStepper m_stepper;        //!< same model, own scratch space
     double m_dPred;                  //!< window ahead [m]
     uint32_t m_behind;               //!< vehicles behind per lane
+    bool m_edgeBrakes = true;        //!< edge vehicles brake when they must
+    bool m_rearFrozen = false;       //!< the rearmost member of each lane is an edge vehicle
     TrafficState m_window;           //!< the forecast world
     std::vector<uint32_t> m_indices; //!< window members (world indices)
     std::vector<uint8_t> m_edge;     //!< 1 for frozen edge vehicles (by position in m_indices)

@@ -4,8 +4,9 @@
 
 #include "kinematic-history.h"
 
+#include "ns3/abort.h"
+
 #include <Eigen/Core>
-#include <stdexcept>
 
 namespace ns3
 {
@@ -13,10 +14,8 @@ namespace ns3
 void
 KinematicHistory::Reset(uint32_t vehicles, uint32_t samples, double period)
 {
-    if (samples < 2 || !(period > 0.0))
-    {
-        throw std::invalid_argument("KinematicHistory: at least two samples and a period > 0");
-    }
+    NS_ABORT_MSG_IF(samples < 2 || !(period > 0.0),
+                    "KinematicHistory: at least two samples (HistorySamples) and a period > 0");
     m_vehicles = vehicles;
     m_capacity = samples;
     m_period = period;

@@ -12,11 +12,6 @@
 namespace ns3
 {
 
-namespace
-{
-constexpr uint32_t NOT_FOUND = 0xffffffffu; //!< no scene index
-} // namespace
-
 LaneChangeTrigger::LaneChangeTrigger()
     : m_config()
 {
@@ -25,6 +20,19 @@ LaneChangeTrigger::LaneChangeTrigger()
 LaneChangeTrigger::LaneChangeTrigger(const Config& config)
     : m_config(config)
 {
+}
+
+double
+LaneChangeTrigger::DesiredSpeedOf(const PredictedScene& scene,
+                                  const std::vector<VehicleParams>& types,
+                                  uint32_t j) const
+{
+    if (m_config.neighbourModel == TRUE_VALUES ||
+        scene.GetTrajectory(j).GetVehicleId() == scene.GetEgo())
+    {
+        return scene.GetDesiredSpeed(j);
+    }
+    return types[scene.GetType(j)].desiredSpeed;
 }
 
 void
@@ -90,7 +98,7 @@ LaneChangeTrigger::Snapshot(const PredictedScene& scene,
     double dBehind2[MAX_LANES];
     for (uint32_t l = 0; l < lanes && l < MAX_LANES; ++l)
     {
-        ahead[l] = behind[l] = behind2[l] = NOT_FOUND;
+        ahead[l] = behind[l] = behind2[l] = NO_VEHICLE;
         dAhead[l] = INFINITY;
         dBehind[l] = dBehind2[l] = -INFINITY;
     }
@@ -134,10 +142,9 @@ LaneChangeTrigger::Snapshot(const PredictedScene& scene,
     // An open road centred on the ego: no wrap-around, "no vehicle" really means none.
     const double L = road.GetLength();
     m_snapshot.Reset(RoadGeometry(L, lanes, road.GetLaneWidth(), 1, false, 0.0));
-    if (m_snapshot.GetTypes().size() != types.size())
-    {
-        m_snapshot.SetTypes(types);
-    }
+    // Every time: a table of the same size may hold other values (another traffic, changed
+    // attributes); copying three entries into the same storage allocates nothing.
+    m_snapshot.SetTypes(types);
     m_sceneOf.clear();
     auto add = [&](uint32_t j) {
         double s;
@@ -147,7 +154,7 @@ LaneChangeTrigger::Snapshot(const PredictedScene& scene,
         TrafficState::VehicleInit init;
         init.id = static_cast<uint32_t>(m_sceneOf.size());
         init.type = scene.GetType(j);
-        init.desiredSpeed = scene.GetDesiredSpeed(j);
+        init.desiredSpeed = DesiredSpeedOf(scene, types, j);
         init.lane = lane;
         init.position = 0.5 * L + road.Signed(sEgo, s);
         init.speed = v;
@@ -159,7 +166,7 @@ LaneChangeTrigger::Snapshot(const PredictedScene& scene,
     {
         for (uint32_t j : {ahead[l], behind[l], behind2[l]})
         {
-            if (j != NOT_FOUND)
+            if (j != NO_VEHICLE)
             {
                 add(j);
             }
@@ -188,7 +195,7 @@ LaneChangeTrigger::EvaluateLane(const PredictedScene& scene,
     d.hv = scene.GetEgo();
     d.targetLane = targetLane;
     const uint32_t ego = scene.Find(scene.GetEgo());
-    if (ego == NOT_FOUND)
+    if (ego == NO_VEHICLE)
     {
         return d;
     }
@@ -207,7 +214,7 @@ LaneChangeTrigger::EvaluateLane(const PredictedScene& scene,
 
     // Condition 1: beneficial but obstructed by the future new follower (V_adj).
     d.reason = NOT_BENEFICIAL;
-    uint32_t rv = NOT_FOUND;
+    uint32_t rv = NO_VEHICLE;
     uint32_t k1 = 0;
     for (uint32_t k = 0; k <= kMax; ++k)
     {
@@ -216,7 +223,7 @@ LaneChangeTrigger::EvaluateLane(const PredictedScene& scene,
             d.reason = OWN_CHANGE;
             return d;
         }
-        uint32_t i = Snapshot(scene, types, k, targetLane, NOT_FOUND);
+        uint32_t i = Snapshot(scene, types, k, targetLane, NO_VEHICLE);
         MobilModel::Evaluation e = MobilModel::Evaluate(m_snapshot, stepper, i, targetLane);
         if (!e.allowed || !e.IsBeneficial(m_config.benefit))
         {
@@ -237,7 +244,7 @@ LaneChangeTrigger::EvaluateLane(const PredictedScene& scene,
         }
         d.reason = NOT_OBSTRUCTED;
     }
-    if (rv == NOT_FOUND)
+    if (rv == NO_VEHICLE)
     {
         return d;
     }
@@ -245,7 +252,8 @@ LaneChangeTrigger::EvaluateLane(const PredictedScene& scene,
     d.obstructedTime = scene.GetStartTime() + k1 * dt;
 
     // Condition 2: safe and still beneficial once V_adj follows the RV profile.
-    uint32_t kStar = NOT_FOUND;
+    bool feasible = false;
+    uint32_t kStar = 0;
     for (uint32_t k = 0; k <= kMax; ++k)
     {
         if (k < egoTr.GetN() && egoTr.GetPoint(k).lane != lane0)
@@ -257,10 +265,11 @@ LaneChangeTrigger::EvaluateLane(const PredictedScene& scene,
         if (e.allowed && e.safe && e.IsBeneficial(m_config.benefit))
         {
             kStar = k;
+            feasible = true;
             break;
         }
     }
-    if (kStar == NOT_FOUND)
+    if (!feasible)
     {
         d.reason = INFEASIBLE;
         return d;
@@ -269,7 +278,7 @@ LaneChangeTrigger::EvaluateLane(const PredictedScene& scene,
     // The RV's own follower must not have to brake harder than its b_safe.
     const RoadGeometry& road = scene.GetRoad();
     const double sRv0 = scene.GetTrajectory(rv).GetPoint(0).s;
-    uint32_t follower = NOT_FOUND;
+    uint32_t follower = NO_VEHICLE;
     double best = -INFINITY;
     for (uint32_t j = 0; j < scene.GetN(); ++j)
     {
@@ -285,7 +294,7 @@ LaneChangeTrigger::EvaluateLane(const PredictedScene& scene,
             follower = j;
         }
     }
-    if (follower != NOT_FOUND)
+    if (follower != NO_VEHICLE)
     {
         const VehicleParams& fp = types[scene.GetType(follower)];
         const Trajectory& ft = scene.GetTrajectory(follower);
@@ -310,7 +319,7 @@ LaneChangeTrigger::EvaluateLane(const PredictedScene& scene,
                 return IdmModel::Acceleration(q.v,
                                               gap,
                                               q.v - v,
-                                              scene.GetDesiredSpeed(follower),
+                                              DesiredSpeedOf(scene, types, follower),
                                               fp.timeGap,
                                               fp.maxAcceleration,
                                               fp.comfortableDeceleration,
@@ -345,7 +354,7 @@ LaneChangeTrigger::Evaluate(const PredictedScene& scene,
 {
     Decision last;
     const uint32_t ego = scene.Find(scene.GetEgo());
-    if (ego == NOT_FOUND)
+    if (ego == NO_VEHICLE)
     {
         return last;
     }

@@ -27,14 +27,26 @@ namespace ns3
  * safe and still beneficial at some time within the window, without V_adj's follower having
  * to brake harder than its b_safe. The earliest such time is the intended lane-change time.
  * "Safe" and "beneficial" are the traffic's own MOBIL evaluation (MobilModel::Evaluate) on a
- * snapshot of the predicted neighbourhood at each time of the trajectories' grid. Plain C++.
+ * snapshot of the predicted neighbourhood at each time of the trajectories' grid, with the
+ * neighbours' driving model as far as the ego knows it (Config::neighbourModel). Plain C++.
  */
 class LaneChangeTrigger
 {
   public:
+    /// What the ego knows of a neighbour's driving model (the ego always knows its own).
+    enum NeighbourModel : uint8_t
+    {
+        /// The class's defaults (desired speed: the class mean): a sensor or a CAM gives a
+        /// neighbour's position, speed, lane and length, not its driver's desired speed.
+        CLASS_DEFAULTS = 0,
+        /// The neighbour's true desired speed, as the scene carries it.
+        TRUE_VALUES = 1,
+    };
+
     /// Settings.
     struct Config
     {
+        NeighbourModel neighbourModel = CLASS_DEFAULTS;     //!< neighbours' model in the checks
         MobilModel::Benefit benefit = MobilModel::OWN_GAIN; //!< meaning of "beneficial"
         bool overtakingOnly = true;          //!< only leftward (overtaking) changes trigger
         double window = 5.0;                 //!< look-ahead of both conditions [s]
@@ -136,6 +148,17 @@ class LaneChangeTrigger
      * \param v output speed [m/s]
      */
     void RvProfile(const PredictedScene& scene, uint32_t rv, double t, double& s, double& v) const;
+
+    /**
+     * \param scene the scene
+     * \param types type table
+     * \param j scene index
+     * \return the desired speed the checks use for vehicle j: its own for the ego, else as
+     * Config::neighbourModel says
+     */
+    double DesiredSpeedOf(const PredictedScene& scene,
+                          const std::vector<VehicleParams>& types,
+                          uint32_t j) const;
 
     Config m_config;                 //!< settings
     TrafficState m_snapshot;         //!< scratch snapshot

@@ -5,6 +5,8 @@
 #ifndef INTENT_SHARING_MOBIL_MODEL_H
 #define INTENT_SHARING_MOBIL_MODEL_H
 
+#include "no-vehicle.h"
+
 #include <cstdint>
 
 namespace ns3
@@ -36,17 +38,17 @@ class MobilModel
     /// The evaluation of one possible lane change.
     struct Evaluation
     {
-        bool allowed = false;             //!< the lane exists and the vehicle may use it
-        bool safe = false;                //!< MOBIL safety criterion and positive gaps
-        bool frontSafe = false;           //!< the new leader and the changer are safe
-        bool rearSafe = false;            //!< the new follower is safe
-        double ownGain = 0.0;             //!< ~a_c - a_c [m/s^2]
-        double ownThreshold = 0.0;        //!< a_th + a_bias (leftward) or a_th - a_bias (rightward)
-        double incentive = 0.0;           //!< MOBIL incentive minus its threshold (> 0: change)
-        double newOwnAcc = 0.0;           //!< ~a_c [m/s^2]
-        double newFollowerAcc = 0.0;      //!< ~a_n [m/s^2] (0 if no new follower)
-        uint32_t newLeader = 0xffffffffu; //!< index of the new leader, or NONE
-        uint32_t newFollower = 0xffffffffu; //!< index of the new follower, or NONE
+        bool allowed = false;            //!< the lane exists and the vehicle may use it
+        bool safe = false;               //!< MOBIL safety criterion and positive gaps
+        bool frontSafe = false;          //!< the new leader and the changer are safe
+        bool rearSafe = false;           //!< the new follower is safe
+        double ownGain = 0.0;            //!< ~a_c - a_c [m/s^2]
+        double ownThreshold = 0.0;       //!< a_th + a_bias (leftward) or a_th - a_bias (rightward)
+        double incentive = 0.0;          //!< MOBIL incentive minus its threshold (> 0: change)
+        double newOwnAcc = 0.0;          //!< ~a_c [m/s^2]
+        double newFollowerAcc = 0.0;     //!< ~a_n [m/s^2] (0 if no new follower)
+        uint32_t newLeader = NO_VEHICLE; //!< index of the new leader, or NO_VEHICLE
+        uint32_t newFollower = NO_VEHICLE; //!< index of the new follower, or NO_VEHICLE
 
         /**
          * \param benefit the definition of "beneficial"

@@ -51,7 +51,7 @@ PredictedScene::Find(uint32_t id) const
             return k;
         }
     }
-    return 0xffffffffu;
+    return NO_VEHICLE;
 }
 
 } // namespace ns3

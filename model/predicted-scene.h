@@ -5,6 +5,7 @@
 #ifndef INTENT_SHARING_PREDICTED_SCENE_H
 #define INTENT_SHARING_PREDICTED_SCENE_H
 
+#include "no-vehicle.h"
 #include "road-geometry.h"
 #include "trajectory.h"
 
@@ -76,7 +77,7 @@ class PredictedScene
         return m_v0[k];
     }
 
-    /// \param id vehicle identifier \return its index, or 0xffffffff
+    /// \param id vehicle identifier \return its index, or NO_VEHICLE
     uint32_t Find(uint32_t id) const;
 
     /// \return the ego's identifier

@@ -4,8 +4,9 @@
 
 #include "road-geometry.h"
 
+#include "ns3/abort.h"
+
 #include <cmath>
-#include <stdexcept>
 #include <string>
 
 namespace ns3
@@ -24,13 +25,38 @@ RoadGeometry::RoadGeometry(double length,
       m_periodic(periodic),
       m_median(medianWidth)
 {
-    if (!(length > 0.0) || lanesPerDirection == 0 || !(laneWidth > 0.0) || directions == 0 ||
-        directions > 2 || medianWidth < 0.0)
+    const std::string error = Check(length, lanesPerDirection, laneWidth, directions, medianWidth);
+    NS_ABORT_MSG_IF(!error.empty(), "RoadGeometry: " << error);
+}
+
+std::string
+RoadGeometry::Check(double length,
+                    uint32_t lanesPerDirection,
+                    double laneWidth,
+                    uint32_t directions,
+                    double medianWidth)
+{
+    if (!(length > 0.0) || !std::isfinite(length))
     {
-        throw std::invalid_argument("RoadGeometry: invalid road (length " + std::to_string(length) +
-                                    " m, " + std::to_string(lanesPerDirection) + " lanes, " +
-                                    std::to_string(directions) + " directions)");
+        return "the road length must be > 0 m (got " + std::to_string(length) + ")";
     }
+    if (lanesPerDirection == 0)
+    {
+        return "at least one lane per direction is needed";
+    }
+    if (!(laneWidth > 0.0))
+    {
+        return "the lane width must be > 0 m";
+    }
+    if (directions == 0 || directions > 2)
+    {
+        return "one or two directions (got " + std::to_string(directions) + ")";
+    }
+    if (!(medianWidth >= 0.0))
+    {
+        return "the median width must be >= 0 m";
+    }
+    return "";
 }
 
 double

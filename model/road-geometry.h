@@ -6,6 +6,7 @@
 #define INTENT_SHARING_ROAD_GEOMETRY_H
 
 #include <cstdint>
+#include <string>
 
 namespace ns3
 {
@@ -38,6 +39,21 @@ class RoadGeometry
                  uint32_t directions = 2,
                  bool periodic = true,
                  double medianWidth = 3.0);
+
+    /**
+     * \brief The checked alternative to the constructor, which aborts on an invalid road.
+     * \param length road length L [m]
+     * \param lanesPerDirection lanes per direction
+     * \param laneWidth lane width [m]
+     * \param directions number of directions
+     * \param medianWidth median width [m]
+     * \return an empty string if the road is valid, else what is wrong
+     */
+    static std::string Check(double length,
+                             uint32_t lanesPerDirection,
+                             double laneWidth,
+                             uint32_t directions,
+                             double medianWidth);
 
     /// \return the road length L [m]
     double GetLength() const

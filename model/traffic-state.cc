@@ -4,11 +4,12 @@
 
 #include "traffic-state.h"
 
+#include "ns3/abort.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <stdexcept>
 
 namespace ns3
 {
@@ -56,14 +57,12 @@ TrafficState::SetTypes(const std::vector<VehicleParams>& types)
 uint32_t
 TrafficState::Add(const VehicleInit& init)
 {
-    if (init.type >= m_types.size())
-    {
-        throw std::invalid_argument("TrafficState::Add: unknown vehicle type");
-    }
-    if (init.direction >= m_road.GetDirections() || init.lane >= m_road.GetLanesPerDirection())
-    {
-        throw std::invalid_argument("TrafficState::Add: lane outside the road");
-    }
+    NS_ABORT_MSG_IF(init.type >= m_types.size(),
+                    "TrafficState::Add: unknown vehicle type " << init.type);
+    NS_ABORT_MSG_IF(init.direction >= m_road.GetDirections() ||
+                        init.lane >= m_road.GetLanesPerDirection(),
+                    "TrafficState::Add: lane " << init.lane << " of direction " << init.direction
+                                               << " is outside the road");
     const VehicleParams& p = m_types[init.type];
     auto i = static_cast<uint32_t>(m_s.size());
     m_id.push_back(init.id);

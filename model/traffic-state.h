@@ -6,6 +6,7 @@
 #define INTENT_SHARING_TRAFFIC_STATE_H
 
 #include "acceleration-profile.h"
+#include "no-vehicle.h"
 #include "road-geometry.h"
 #include "vehicle-params.h"
 
@@ -30,7 +31,7 @@ class TrafficStepper;
 class TrafficState
 {
   public:
-    static constexpr uint32_t NONE = 0xffffffffu; //!< "no vehicle"
+    static constexpr uint32_t NONE = NO_VEHICLE; //!< "no vehicle" (the module's one sentinel)
 
     /// Initial values of one vehicle.
     struct VehicleInit

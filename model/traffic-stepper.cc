@@ -6,10 +6,11 @@
 
 #include "idm-model.h"
 
+#include "ns3/abort.h"
+
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
 namespace ns3
 {
@@ -30,18 +31,83 @@ TrafficStepper::TrafficStepper(const Config& config)
     SetConfig(config);
 }
 
+std::string
+TrafficStepper::Check(const Config& config)
+{
+    if (!(config.timeStep > 0.0) || !std::isfinite(config.timeStep))
+    {
+        return "the time step (TimeStep) must be > 0 s";
+    }
+    if (!(config.laneChangeInterval > 0.0) || !std::isfinite(config.laneChangeInterval))
+    {
+        return "the lane-change interval (LaneChangeInterval) must be > 0 s";
+    }
+    if (!(config.criticalSpeed >= 0.0))
+    {
+        return "the critical speed (CriticalSpeed) must be >= 0 m/s";
+    }
+    if (!(config.mandatoryDistance >= 0.0))
+    {
+        return "the mandatory-merge distance (MandatoryDistance) must be >= 0 m";
+    }
+    if (!(config.mandatorySafeDeceleration > 0.0))
+    {
+        return "the mandatory-merge safe deceleration (MandatorySafeDeceleration) must be > 0";
+    }
+    return "";
+}
+
 void
 TrafficStepper::SetConfig(const Config& config)
 {
-    if (!(config.timeStep > 0.0) || !(config.laneChangeInterval > 0.0))
-    {
-        throw std::invalid_argument(
-            "TrafficStepper: time step and lane-change interval must be > 0");
-    }
+    const std::string error = Check(config);
+    NS_ABORT_MSG_IF(!error.empty(), "TrafficStepper: " << error);
     m_config = config;
     m_decisionSteps = std::max<uint32_t>(
         1,
         static_cast<uint32_t>(std::lround(config.laneChangeInterval / config.timeStep)));
+}
+
+bool
+TrafficStepper::GetFirstOverlap(uint64_t& step, uint32_t& rear, uint32_t& front) const
+{
+    step = m_firstStep;
+    rear = m_firstRear;
+    front = m_firstFront;
+    return m_hasFirst;
+}
+
+void
+TrafficStepper::NoteOverlap(const TrafficState& st, uint32_t rear, uint32_t front)
+{
+    ++m_overlaps;
+    if (!m_hasFirst)
+    {
+        m_hasFirst = true;
+        m_firstStep = st.m_step;
+        m_firstRear = st.m_id[rear];
+        m_firstFront = st.m_id[front];
+    }
+}
+
+uint32_t
+TrafficStepper::CountLaneOverlaps(const TrafficState& st)
+{
+    uint32_t count = 0;
+    for (uint32_t gl = 0; gl < st.m_order.size(); ++gl)
+    {
+        const auto& lane = st.m_order[gl];
+        const size_t m = lane.size();
+        for (size_t r = 0; r < m; ++r)
+        {
+            if (r + 1 == m && !(st.m_road.IsPeriodic() && m > 1))
+            {
+                break;
+            }
+            count += st.Gap(lane[r], lane[(r + 1) % m]) <= 0.0;
+        }
+    }
+    return count;
 }
 
 void
@@ -120,6 +186,7 @@ TrafficStepper::Step(TrafficState& st)
     m_gapLeft.resize(n);
     m_dvLeft.resize(n);
     m_useLeft.resize(n);
+    m_leader.resize(n);
 
     // 1. Gather the gaps to the own-lane leader and, for the keep-right rule, to the leader
     // in the lane to the left: one sweep per lane pair, so O(1) per vehicle.
@@ -132,6 +199,7 @@ TrafficStepper::Step(TrafficState& st)
             uint32_t i = lane[r];
             uint32_t l =
                 r + 1 < m ? lane[r + 1] : ((periodic && m > 1) ? lane[0] : TrafficState::NONE);
+            m_leader[i] = l;
             if (l == TrafficState::NONE)
             {
                 m_gap[i] = FREE_GAP;
@@ -216,14 +284,16 @@ TrafficStepper::Step(TrafficState& st)
             v[i] = 0.0;
             continue;
         }
-        if (st.m_frozen[i])
-        {
-            acc[i] = 0.0;
-            continue;
-        }
         if (p.exponent != 4.0)
         {
             acc[i] = Acceleration(st, i, st.m_lane[i], st.Leader(i), TrafficState::NONE);
+        }
+        if (st.m_frozen[i])
+        {
+            // Constant speed, unless the model asks for more than comfortable braking (a
+            // vehicle changed lanes in front of it): the window's edge never drives into it.
+            acc[i] = (m_config.frozenBrake && acc[i] < -st.m_b[i]) ? acc[i] : 0.0;
+            continue;
         }
         const AccelerationProfile& prof = st.m_profile[i];
         if (prof.IsActiveAt(now))
@@ -233,6 +303,7 @@ TrafficStepper::Step(TrafficState& st)
     }
 
     // 4. Ballistic update with non-negative speed (Treiber & Kanagaraj 2015).
+    m_sOld.assign(st.m_s.begin(), st.m_s.end());
     {
         m_vNew.resize(n);
         Arr vNew(m_vNew.data(), n);
@@ -240,6 +311,18 @@ TrafficStepper::Step(TrafficState& st)
         s +=
             (vNew < 0.0).select(-(v * v) / (2.0 * acc.min(-1e-12)), v * dt + 0.5 * acc * (dt * dt));
         v = vNew.max(0.0);
+    }
+    // The safety invariant: each vehicle's gap to the leader it had before the step, moved
+    // by both displacements, must stay positive. Unlike the gap after the sort this also
+    // sees a vehicle that drove through its leader, which SortLanes would silently reorder.
+    for (uint32_t i = 0; i < n; ++i)
+    {
+        const uint32_t l = m_leader[i];
+        if (l != TrafficState::NONE && l != i &&
+            m_gap[i] + (st.m_s[l] - m_sOld[l]) - (st.m_s[i] - m_sOld[i]) <= 0.0)
+        {
+            NoteOverlap(st, i, l);
+        }
     }
     if (periodic)
     {
@@ -262,10 +345,27 @@ TrafficStepper::Step(TrafficState& st)
     for (uint32_t i = 0; i < n; ++i)
     {
         AccelerationProfile& prof = st.m_profile[i];
-        if (prof.active && st.m_time >= prof.end)
+        if (prof.active && prof.HasEndedAt(st.m_time))
         {
             prof.active = false;
         }
+    }
+}
+
+void
+TrafficStepper::CheckInsertion(const TrafficState& st, uint32_t i)
+{
+    // The other half of the invariant: a vehicle that changed lanes does not overlap its new
+    // leader or follower (MOBIL requires positive gaps; this checks that it held).
+    const uint32_t l = st.Leader(i);
+    const uint32_t f = st.Follower(i);
+    if (l != TrafficState::NONE && l != i && st.Gap(i, l) <= 0.0)
+    {
+        NoteOverlap(st, i, l);
+    }
+    if (f != TrafficState::NONE && f != i && st.Gap(f, i) <= 0.0)
+    {
+        NoteOverlap(st, f, i);
     }
 }
 
@@ -292,6 +392,7 @@ TrafficStepper::ChangeLanes(TrafficState& st)
             {
                 st.MoveToLane(i, directed);
                 m_changes.push_back({i, lane, static_cast<uint32_t>(directed), true});
+                CheckInsertion(st, i);
                 continue;
             }
         }
@@ -319,6 +420,7 @@ TrafficStepper::ChangeLanes(TrafficState& st)
         {
             st.MoveToLane(i, target);
             m_changes.push_back({i, lane, static_cast<uint32_t>(target), false});
+            CheckInsertion(st, i);
         }
     }
 }

@@ -9,6 +9,7 @@
 #include "traffic-state.h"
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace ns3
@@ -21,7 +22,9 @@ namespace ns3
  * profiles), integrates with the ballistic scheme, restores the lane order, then takes the
  * lane-change decisions that are due, in vehicle-identifier order, each seeing the previous.
  * The traffic and the intent predictor both run this code, so a forecast cannot drift from
- * the traffic it forecasts. No allocation after the first steps at a given size.
+ * the traffic it forecasts. Every step also checks the safety invariant that no two vehicles
+ * of a lane overlap, and counts the pairs that do (GetOverlapCount): zero in a valid run. No
+ * allocation after the first steps at a given size.
  */
 class TrafficStepper
 {
@@ -37,6 +40,12 @@ class TrafficStepper
         double mandatoryBias = 2.0;        //!< extra incentive to leave a blocked lane [m/s^2]
         double mandatorySafeDeceleration = 8.0; //!< b_safe of a merge out of a blocked lane
         MobilModel::Benefit directedBenefit = MobilModel::OWN_GAIN; //!< directed changes
+        /// A frozen vehicle (the edge of a predicted window) brakes with the IDM when it asks
+        /// for more than the comfortable deceleration b, instead of keeping its speed
+        /// whatever happens in front of it (false: it never brakes, and can drive into a
+        /// vehicle that changed lanes in front of it, as MOBIL counts it as a follower that
+        /// reacts).
+        bool frozenBrake = true;
     };
 
     /// A lane change taken during the last step.
@@ -60,8 +69,19 @@ class TrafficStepper
         return m_config;
     }
 
-    /// \param config new settings
+    /**
+     * \brief Sets the settings; invalid settings abort with the message of Check().
+     * \param config new settings
+     */
     void SetConfig(const Config& config);
+
+    /**
+     * \brief The checked alternative to SetConfig for settings that come from a user.
+     * \param config settings
+     * \return an empty string if they are valid, else what is wrong (names the setting and
+     * the allowed range)
+     */
+    static std::string Check(const Config& config);
 
     /**
      * \brief Advances the state by one time step.
@@ -86,6 +106,41 @@ class TrafficStepper
 
     /// \brief Sets the seam-crossing counters to zero.
     void ResetCrossings();
+
+    /**
+     * \brief Overlaps seen since the construction (or ResetOverlapCount): after each step,
+     * every pair of successive vehicles of a lane whose bumper gap is not positive, and every
+     * vehicle that passed through its leader during the step (which the lane order would
+     * otherwise hide by reordering them). Zero in a valid run.
+     * \return the number of overlapping pairs, summed over the steps
+     */
+    uint64_t GetOverlapCount() const
+    {
+        return m_overlaps;
+    }
+
+    /// \brief Sets the overlap counter to zero.
+    void ResetOverlapCount()
+    {
+        m_overlaps = 0;
+    }
+
+    /**
+     * \brief The overlap seen first (for a message): step and vehicle identifiers.
+     * \param step output: the step count after the step that showed it
+     * \param rear output: identifier of the rear vehicle
+     * \param front output: identifier of the front vehicle
+     * \return false if there was none
+     */
+    bool GetFirstOverlap(uint64_t& step, uint32_t& rear, uint32_t& front) const;
+
+    /**
+     * \brief Checks a state as it is (e.g. after a population): successive vehicles of every
+     * lane, wrapping on a periodic road, with a bumper gap that is not positive.
+     * \param state the state
+     * \return the number of such pairs
+     */
+    static uint32_t CountLaneOverlaps(const TrafficState& state);
 
     /**
      * \brief The acceleration rule (IDM and keep-right rule) of vehicle i if it were in lane
@@ -129,6 +184,22 @@ class TrafficStepper
     /// \brief Takes the due lane-change decisions.
     void ChangeLanes(TrafficState& state);
 
+    /**
+     * \brief Counts an overlap.
+     * \param state the state
+     * \param rear rear vehicle index
+     * \param front front vehicle index
+     */
+    void NoteOverlap(const TrafficState& state, uint32_t rear, uint32_t front);
+
+    /**
+     * \brief Counts the overlaps of a vehicle that just changed lanes with its new leader
+     * and follower.
+     * \param state the state
+     * \param i vehicle index
+     */
+    void CheckInsertion(const TrafficState& state, uint32_t i);
+
     Config m_config;                   //!< settings
     uint32_t m_decisionSteps = 10;     //!< lane-change interval in steps
     std::vector<LaneChange> m_changes; //!< lane changes of the last step
@@ -141,6 +212,13 @@ class TrafficStepper
     std::vector<double> m_free;        //!< scratch: free-road acceleration
     std::vector<double> m_root;        //!< scratch: 2 sqrt(a b)
     std::vector<double> m_vNew;        //!< scratch: speed after the step
+    std::vector<double> m_sOld;        //!< scratch: position before the integration
+    std::vector<uint32_t> m_leader;    //!< scratch: own-lane leader before the step
+    uint64_t m_overlaps = 0;           //!< overlapping pairs seen
+    bool m_hasFirst = false;           //!< an overlap was seen
+    uint64_t m_firstStep = 0;          //!< step of the first overlap
+    uint32_t m_firstRear = 0;          //!< rear vehicle of the first overlap (identifier)
+    uint32_t m_firstFront = 0;         //!< front vehicle of the first overlap (identifier)
 };
 
 } // namespace ns3

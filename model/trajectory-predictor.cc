@@ -12,6 +12,7 @@ namespace ns3
 void
 TrajectoryPredictor::NearestNeighbours(const TrafficState& world,
                                        uint32_t ego,
+                                       NeighbourSet set,
                                        std::vector<uint32_t>& out)
 {
     out.clear();
@@ -39,7 +40,7 @@ TrajectoryPredictor::NearestNeighbours(const TrafficState& world,
         add(world.LeaderAt(gl, s, ego));
         uint32_t f = world.FollowerAt(gl, s, ego);
         add(f);
-        if (f != TrafficState::NONE)
+        if (set == EXTENDED && f != TrafficState::NONE)
         {
             add(world.Follower(f));
         }

@@ -15,10 +15,10 @@ namespace ns3
  * \brief Where an ego's beliefs about its neighbours come from.
  *
  * A predictor fills a PredictedScene for an ego from what it may know: the constant-speed and
- * constant-acceleration baselines read the current kinematic state of the nearest vehicles (as
- * sensors would), the intent predictor runs the traffic's own driving model, and an
- * over-the-air predictor reads the Intent messages its ego received. It never changes the
- * world. The trigger only sees the scene, so it does not care which predictor filled it.
+ * constant-acceleration baselines read the position, speed, lane and length of the nearest
+ * vehicles (as sensors or CAMs give them), the intent predictor runs the traffic's own driving
+ * model, and an over-the-air predictor reads the Intent messages its ego received. It never changes
+ * the world. The trigger only sees the scene, so it does not care which predictor filled it.
  */
 class TrajectoryPredictor
 {
@@ -48,16 +48,28 @@ class TrajectoryPredictor
     {
     }
 
+    /// Which vehicles a sensor-based predictor knows.
+    enum NeighbourSet : uint8_t
+    {
+        /// The study's: the ego, its leader and follower in its own lane and in each adjacent
+        /// lane (both are candidate target lanes).
+        STUDY = 0,
+        /// As STUDY, plus the follower of each adjacent-lane follower (the vehicle a
+        /// decelerating RV would affect): up to nine vehicles.
+        EXTENDED = 1,
+    };
+
     /**
-     * \brief The neighbours a sensor-based predictor knows: leader and follower in the ego's
-     * lane and in the adjacent lanes, plus the follower of each adjacent-lane follower (the
-     * vehicle a decelerating RV would affect).
+     * \brief The neighbours a sensor-based predictor knows (searches wrap on a periodic
+     * road; a vehicle is listed once).
      * \param world the traffic state
      * \param ego the ego's index
+     * \param set which neighbours
      * \param out indices (cleared first), the ego first
      */
     static void NearestNeighbours(const TrafficState& world,
                                   uint32_t ego,
+                                  NeighbourSet set,
                                   std::vector<uint32_t>& out);
 };
 

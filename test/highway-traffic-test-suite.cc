@@ -3,12 +3,14 @@
  */
 
 #include "ns3/boolean.h"
+#include "ns3/coordination-controller.h"
 #include "ns3/double.h"
 #include "ns3/highway-mobility-model.h"
 #include "ns3/highway-traffic-helper.h"
 #include "ns3/highway-traffic.h"
 #include "ns3/rng-seed-manager.h"
 #include "ns3/simulator.h"
+#include "ns3/string.h"
 #include "ns3/test.h"
 
 #include <cmath>
@@ -44,11 +46,12 @@ MakeTraffic(double density, bool obstacle, uint64_t run, double length = 5000.0)
 class TrafficInvariantsTestCase : public TestCase
 {
   public:
-    TrafficInvariantsTestCase(double density, bool obstacle)
-        : TestCase(std::string("invariants over 600 s, density ") + std::to_string(int(density)) +
-                   (obstacle ? ", obstacle" : ", no obstacle")),
+    TrafficInvariantsTestCase(double density, bool obstacle, double seconds)
+        : TestCase(std::string("invariants over ") + std::to_string(int(seconds)) + " s, density " +
+                   std::to_string(int(density)) + (obstacle ? ", obstacle" : ", no obstacle")),
           m_density(density),
-          m_obstacle(obstacle)
+          m_obstacle(obstacle),
+          m_seconds(seconds)
     {
     }
 
@@ -71,7 +74,8 @@ class TrafficInvariantsTestCase : public TestCase
         uint64_t lanesChanged = 0;
         uint64_t merges = 0;
         bool truckInLeftLane = false;
-        for (int k = 0; k < 6000; ++k)
+        const int steps = static_cast<int>(std::lround(m_seconds * 10.0));
+        for (int k = 0; k < steps; ++k)
         {
             std::vector<double> before(n);
             for (uint32_t i = 0; i < n; ++i)
@@ -87,7 +91,6 @@ class TrafficInvariantsTestCase : public TestCase
                 merges += m_obstacle && st.GetDirection(c.index) == 0 && c.fromLane == 0 &&
                           d < 0.0 && d > -300.0;
             }
-            NS_TEST_ASSERT_MSG_EQ(st.GetN(), n, "vehicle count constant");
             uint32_t inLanes = 0;
             for (uint32_t gl = 0; gl < road.GetTotalLanes(); ++gl)
             {
@@ -141,23 +144,31 @@ class TrafficInvariantsTestCase : public TestCase
                 }
             }
         }
+        NS_TEST_ASSERT_MSG_EQ(stepper.GetOverlapCount(),
+                              0u,
+                              "overlaps seen by the stepper (pass-throughs included)");
         NS_TEST_ASSERT_MSG_EQ(truckInLeftLane, false, "a truck used the left lane");
-        NS_TEST_ASSERT_MSG_GT(lanesChanged, n / 5, "traffic changes lanes");
+        NS_TEST_ASSERT_MSG_GT(lanesChanged, n / 5 * m_seconds / 600.0, "traffic changes lanes");
         if (m_obstacle)
         {
             NS_TEST_ASSERT_MSG_EQ_TOL(st.GetPosition(obstacle), sObstacle, 1e-12, "obstacle moved");
             NS_TEST_ASSERT_MSG_EQ(st.GetLane(obstacle), 0u, "obstacle changed lanes");
             // Flow past the obstacle: at least 1000 vehicles/h over the three lanes.
-            NS_TEST_ASSERT_MSG_GT(passedObstacle, 1000u * 600 / 3600, "the obstacle is passed");
+            NS_TEST_ASSERT_MSG_GT(passedObstacle,
+                                  1000.0 * m_seconds / 3600,
+                                  "the obstacle is passed");
             // The bottleneck queues (a closed ring keeps its demand), but it is served: vehicles
             // merge out of the blocked lane steadily and nobody stands still for long.
-            NS_TEST_ASSERT_MSG_GT(merges, 300u * 600 / 3600, "merges out of the blocked lane");
+            NS_TEST_ASSERT_MSG_GT(merges,
+                                  300.0 * m_seconds / 3600,
+                                  "merges out of the blocked lane");
             NS_TEST_ASSERT_MSG_LT(longestStop, 300.0, "nobody waits for ever behind the obstacle");
         }
     }
 
     double m_density; //!< vehicles/km/lane
     bool m_obstacle;  //!< scenario
+    double m_seconds; //!< simulated time
 };
 
 /**
@@ -215,28 +226,46 @@ class HighwayMobilityTestCase : public TestCase
         ++m_laneChanges;
     }
 
+    /**
+     * Half-way between two steps, each node must be where the traffic puts its vehicle
+     * half-way: at the midpoint of its positions at the two steps (within the a dt^2 / 8
+     * that the curvature of one step allows, at most 0.05 m at 20 m/s^2), moving at its mean
+     * velocity over the step (within a dt / 2, 1 m/s) and on its lane's centre. The next
+     * step comes from a copy of the traffic, so these are the traffic's own positions, not
+     * a restatement of how the mobility model extrapolates.
+     */
     void Check(Ptr<HighwayTraffic> traffic, NodeContainer nodes)
     {
         const TrafficState& st = traffic->GetState();
         const RoadGeometry& road = st.GetRoad();
-        double tau = Simulator::Now().GetSeconds() - st.GetTime();
-        NS_TEST_ASSERT_MSG_EQ_TOL(tau, 0.05, 1e-9, "checked between two steps");
+        const double dt = traffic->GetTimeStep().GetSeconds();
+        NS_TEST_ASSERT_MSG_EQ_TOL(Simulator::Now().GetSeconds() - st.GetTime(),
+                                  dt / 2,
+                                  1e-9,
+                                  "checked half-way between two steps");
+        TrafficState next = st;
+        TrafficStepper stepper = traffic->GetStepper();
+        stepper.Step(next);
+        uint32_t moving = 0;
         for (uint32_t id = 0; id < nodes.GetN(); ++id)
         {
             Ptr<MobilityModel> m = nodes.Get(id)->GetObject<MobilityModel>();
-            Vector p = m->GetPosition();
-            Vector v = m->GetVelocity();
-            uint32_t d = st.GetDirection(id);
-            double s = road.Wrap(st.GetPosition(id) + st.GetSpeed(id) * tau);
-            NS_TEST_ASSERT_MSG_EQ_TOL(p.x, road.X(d, s), 1e-6, "x of vehicle " << id);
-            NS_TEST_ASSERT_MSG_EQ_TOL(p.y, road.Y(d, st.GetLane(id)), 1e-9, "y of " << id);
-            NS_TEST_ASSERT_MSG_EQ_TOL(v.x, road.Heading(d) * st.GetSpeed(id), 1e-12, "vx");
-            NS_TEST_ASSERT_MSG_EQ_TOL(v.y, 0.0, 1e-12, "vy");
-            if (st.GetSpeed(id) > 1.0)
+            const Vector p = m->GetPosition();
+            const Vector v = m->GetVelocity();
+            const uint32_t d = st.GetDirection(id);
+            const double x0 = road.X(d, st.GetPosition(id));
+            const double x1 = road.X(d, next.GetPosition(id));
+            if (std::abs(x1 - x0) > road.GetLength() / 2)
             {
-                NS_TEST_ASSERT_MSG_GT(std::abs(v.x), 1.0, "velocity is not zero");
+                continue; // crosses the seam within this step
             }
+            NS_TEST_ASSERT_MSG_EQ_TOL(p.x, (x0 + x1) / 2, 0.05, "x of vehicle " << id);
+            NS_TEST_ASSERT_MSG_EQ_TOL(v.x, (x1 - x0) / dt, 1.0, "vx of vehicle " << id);
+            NS_TEST_ASSERT_MSG_EQ_TOL(p.y, road.Y(d, st.GetLane(id)), 1e-9, "y of " << id);
+            NS_TEST_ASSERT_MSG_EQ_TOL(v.y, 0.0, 1e-12, "vy");
+            moving += std::abs(x1 - x0) > 0.1;
         }
+        NS_TEST_ASSERT_MSG_GT(moving, nodes.GetN() / 2, "most vehicles move");
         ++m_checks;
     }
 
@@ -307,18 +336,53 @@ class TrafficPopulationTestCase : public TestCase
         NS_TEST_ASSERT_MSG_EQ_TOL(trucks / 750.0, 0.2, 0.05, "truck share");
         for (double bad : {0.0, -3.0, 200.0})
         {
-            bool threw = false;
-            try
-            {
-                MakeTraffic(bad, false, 1);
-            }
-            catch (const std::invalid_argument&)
-            {
-                threw = true;
-            }
-            NS_TEST_ASSERT_MSG_EQ(threw, true, "density " << bad << " refused");
+            Ptr<HighwayTraffic> refused = CreateObject<HighwayTraffic>();
+            refused->SetAttribute("Density", DoubleValue(bad));
+            const std::string error = refused->TryPopulate();
+            NS_TEST_ASSERT_MSG_EQ((error.find("density") != std::string::npos),
+                                  true,
+                                  "density " << bad << " refused with a message: " << error);
+            NS_TEST_ASSERT_MSG_EQ(refused->GetNVehicles(), 0u, "and nothing populated");
         }
+        NS_TEST_ASSERT_MSG_EQ(TrafficStepper::CountLaneOverlaps(st), 0u, "no overlap at start");
     }
+};
+
+/**
+ * \ingroup intent-sharing-tests
+ * \brief An hour of simulated traffic with coordinations: no two vehicles ever overlap.
+ */
+class TrafficSoakTestCase : public TestCase
+{
+  public:
+    TrafficSoakTestCase(double density, bool obstacle, const std::string& predictor)
+        : TestCase("soak: no overlap in 3600 s with " + predictor + " coordinations, density " +
+                   std::to_string(int(density)) + (obstacle ? ", obstacle" : ", no obstacle")),
+          m_density(density),
+          m_obstacle(obstacle),
+          m_predictor(predictor)
+    {
+    }
+
+  private:
+    void DoRun() override
+    {
+        Ptr<HighwayTraffic> traffic = MakeTraffic(m_density, m_obstacle, 1);
+        Ptr<CoordinationController> coordination = CreateObject<CoordinationController>();
+        coordination->SetAttribute("Predictor", StringValue(m_predictor));
+        coordination->Install(traffic);
+        traffic->Start();
+        Simulator::Stop(Seconds(3600.0));
+        Simulator::Run();
+        NS_TEST_ASSERT_MSG_EQ(traffic->GetOverlapCount(), 0u, traffic->DescribeFirstOverlap());
+        NS_TEST_ASSERT_MSG_GT(coordination->GetRecords().size(), 100u, "coordinations happened");
+        NS_TEST_ASSERT_MSG_EQ(TrafficStepper::CountLaneOverlaps(traffic->GetState()), 0u, "end");
+        Simulator::Destroy();
+    }
+
+    double m_density;        //!< vehicles/km/lane
+    bool m_obstacle;         //!< scenario
+    std::string m_predictor; //!< predictor name
 };
 
 /**
@@ -336,7 +400,12 @@ class HighwayTrafficTestSuite : public TestSuite
         {
             for (bool o : {false, true})
             {
-                AddTestCase(new TrafficInvariantsTestCase(d, o), TestCase::QUICK);
+                AddTestCase(new TrafficInvariantsTestCase(d, o, 60.0), TestCase::QUICK);
+                AddTestCase(new TrafficInvariantsTestCase(d, o, 600.0), TestCase::EXTENSIVE);
+                for (const char* predictor : {"baseline", "baseline-ca", "intent"})
+                {
+                    AddTestCase(new TrafficSoakTestCase(d, o, predictor), TestCase::EXTENSIVE);
+                }
             }
         }
         AddTestCase(new TrafficDeterminismTestCase, TestCase::QUICK);

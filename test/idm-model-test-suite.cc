@@ -7,6 +7,9 @@
 #include "ns3/traffic-state.h"
 #include "ns3/traffic-stepper.h"
 
+#include <algorithm>
+#include <cmath>
+
 using namespace ns3;
 
 /**
@@ -114,6 +117,71 @@ class IdmRingTestCase : public TestCase
 
 /**
  * \ingroup intent-sharing-tests
+ * \brief One IDM: the stepper's vectorised (Eigen) evaluation equals the scalar formula that
+ * MOBIL and the trigger use, keep-right rule included.
+ */
+class IdmVectorScalarTestCase : public TestCase
+{
+  public:
+    IdmVectorScalarTestCase()
+        : TestCase("scalar and vectorised IDM (and keep-right rule) agree to 1e-12")
+    {
+    }
+
+  private:
+    void DoRun() override
+    {
+        RoadGeometry road(2000.0, 3, 3.5, 1, true, 0.0);
+        TrafficState st(road);
+        VehicleParams car;
+        VehicleParams truck = car;
+        truck.vehicleClass = VehicleParams::TRUCK;
+        truck.length = 12.0;
+        truck.timeGap = 1.7;
+        truck.maxAcceleration = 0.4;
+        st.SetTypes({car, truck});
+        // Unequal gaps, speeds above and below the critical speed, cars and trucks.
+        for (uint32_t l = 0; l < 3; ++l)
+        {
+            for (uint32_t k = 0; k < 20; ++k)
+            {
+                TrafficState::VehicleInit init;
+                init.id = st.GetN();
+                init.type = (k % 5 == 2 && l < 2) ? 1 : 0;
+                init.lane = l;
+                init.position = k * 100.0 + (k * 37 + l * 11) % 50;
+                init.speed = 8.0 + (k * 7 + l * 3) % 28;
+                init.desiredSpeed = 22.0 + (k * 5 + l) % 16;
+                st.Add(init);
+            }
+        }
+        st.SortLanes();
+        TrafficStepper stepper;
+        uint32_t keepRight = 0;
+        double worst = 0.0;
+        for (int step = 0; step < 20; ++step)
+        {
+            TrafficState before = st;
+            stepper.Step(st);
+            for (uint32_t i = 0; i < st.GetN(); ++i)
+            {
+                const uint32_t lead = before.Leader(i);
+                const double scalar = stepper.Acceleration(before,
+                                                           i,
+                                                           before.GetGlobalLane(i),
+                                                           lead,
+                                                           TrafficState::NONE);
+                worst = std::max(worst, std::abs(scalar - st.GetAcceleration(i)));
+                keepRight += std::abs(scalar - stepper.IdmAcceleration(before, i, lead)) > 1e-9;
+            }
+        }
+        NS_TEST_ASSERT_MSG_LT_OR_EQ(worst, 1e-12, "largest difference");
+        NS_TEST_ASSERT_MSG_GT(keepRight, 20u, "the keep-right rule acted in the comparison");
+    }
+};
+
+/**
+ * \ingroup intent-sharing-tests
  * \brief IDM suite.
  */
 class IdmModelTestSuite : public TestSuite
@@ -124,6 +192,7 @@ class IdmModelTestSuite : public TestSuite
     {
         AddTestCase(new IdmClosedFormTestCase, TestCase::QUICK);
         AddTestCase(new IdmRingTestCase, TestCase::QUICK);
+        AddTestCase(new IdmVectorScalarTestCase, TestCase::QUICK);
     }
 };
 

@@ -12,7 +12,9 @@
 #include "ns3/test.h"
 #include "ns3/uinteger.h"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 using namespace ns3;
 
@@ -47,7 +49,7 @@ const Trajectory*
 Find(const PredictedScene& scene, uint32_t id)
 {
     uint32_t k = scene.Find(id);
-    return k == 0xffffffffu ? nullptr : &scene.GetTrajectory(k);
+    return k == NO_VEHICLE ? nullptr : &scene.GetTrajectory(k);
 }
 
 } // namespace
@@ -262,6 +264,142 @@ class IntentWindowTestCase : public TestCase
 
 /**
  * \ingroup intent-sharing-tests
+ * \brief The vehicles a baseline knows: the study's set, or the extended one.
+ */
+class NeighbourSetTestCase : public TestCase
+{
+  public:
+    NeighbourSetTestCase()
+        : TestCase("baseline neighbours: the study's set (leader and follower in the own and "
+                   "both adjacent lanes) and the extended one (plus the followers' followers)")
+    {
+    }
+
+  private:
+    void DoRun() override
+    {
+        // Three vehicles per lane on an open road, the ego in the middle of lane 1.
+        TrafficState st = MakeWorld(false);
+        uint32_t id[3][3];
+        const double offset[3] = {0.0, 10.0, -30.0};
+        for (uint32_t l = 0; l < 3; ++l)
+        {
+            for (uint32_t k = 0; k < 3; ++k)
+            {
+                id[l][k] = AddVehicle(st, l, 900.0 + 100.0 * k + offset[l], 25.0, 30.0);
+            }
+        }
+        // Lane 0: 900, 1000, 1100; lane 1: 910, 1010 (ego), 1110; lane 2: 870, 970, 1070.
+        const uint32_t ego = id[1][1];
+        std::vector<uint32_t> got;
+        TrajectoryPredictor::NearestNeighbours(st, ego, TrajectoryPredictor::STUDY, got);
+        std::vector<uint32_t> study = {ego,
+                                       id[1][2],
+                                       id[1][0],
+                                       id[2][2], // lane 2 (left first): 1070 ahead, 970 behind
+                                       id[2][1],
+                                       id[0][2], // lane 0: 1100 ahead, 1000 behind
+                                       id[0][1]};
+        NS_TEST_ASSERT_MSG_EQ(got.size(), study.size(), "seven vehicles");
+        for (size_t k = 0; k < std::min(got.size(), study.size()); ++k)
+        {
+            NS_TEST_ASSERT_MSG_EQ(got[k], study[k], "vehicle " << k << " of the study's set");
+        }
+        TrajectoryPredictor::NearestNeighbours(st, ego, TrajectoryPredictor::EXTENDED, got);
+        NS_TEST_ASSERT_MSG_EQ(got.size(), 9u, "nine with the followers' followers");
+        NS_TEST_ASSERT_MSG_EQ((std::find(got.begin(), got.end(), id[0][0]) != got.end() &&
+                               std::find(got.begin(), got.end(), id[2][0]) != got.end()),
+                              true,
+                              "the adjacent-lane followers' followers");
+
+        // The baseline's scene holds exactly its set, from positions and speeds only.
+        ConstantSpeedPredictor baseline;
+        PredictedScene scene;
+        baseline.Predict(st, ego, 5.0, scene);
+        NS_TEST_ASSERT_MSG_EQ(scene.GetN(), 7u, "the study's set by default");
+        NS_TEST_ASSERT_MSG_EQ(scene.Find(st.GetId(id[0][0])), NO_VEHICLE, "no follower's follower");
+        ConstantSpeedPredictor extended(0.1, TrajectoryPredictor::EXTENDED);
+        extended.Predict(st, ego, 5.0, scene);
+        NS_TEST_ASSERT_MSG_EQ(scene.GetN(), 9u, "the extended set as an option");
+    }
+};
+
+/**
+ * \ingroup intent-sharing-tests
+ * \brief The intent window with the default vehicles behind, and its rear-edge option.
+ */
+class IntentWindowMembersTestCase : public TestCase
+{
+  public:
+    IntentWindowMembersTestCase()
+        : TestCase("intent window with the default WindowBehind: the ego, one vehicle behind "
+                   "per lane, everything up to dPred and one edge vehicle per lane")
+    {
+    }
+
+  private:
+    void DoRun() override
+    {
+        // Vehicles every 50 m from 0 to 1950 m in each lane of an open road; the ego at 1000 m
+        // in lane 1, dPred 320 m.
+        TrafficState st = MakeWorld(false, 20000.0);
+        uint32_t ego = 0;
+        for (uint32_t l = 0; l < 3; ++l)
+        {
+            for (uint32_t k = 0; k < 40; ++k)
+            {
+                uint32_t i = AddVehicle(st, l, 50.0 * k + 5.0 * l, 25.0, 30.0);
+                if (l == 1 && k == 20)
+                {
+                    ego = i; // at 1005 m
+                }
+            }
+        }
+        TrafficStepper stepper;
+        IntentPredictor intent(stepper, 320.0);
+        PredictedScene scene;
+        intent.Predict(st, ego, 5.0, scene);
+        const double sEgo = st.GetPosition(ego);
+        // Per lane: one behind, those ahead within 320 m, plus one edge beyond: lane 0 has
+        // 1000 behind and 1050..1300 (6) ahead within 320 m (1300 - 1005 = 295) and 1350
+        // beyond; lane 1: 955 behind, 1055..1305 (6), 1355; lane 2: 960 behind, 1010..1310
+        // (7), 1360.
+        uint32_t behind = 0;
+        uint32_t ahead = 0;
+        uint32_t beyond = 0;
+        for (uint32_t k = 0; k < scene.GetN(); ++k)
+        {
+            uint32_t i = st.IndexOf(scene.GetTrajectory(k).GetVehicleId());
+            double d = st.GetRoad().Signed(sEgo, st.GetPosition(i));
+            behind += d <= 0.0 && i != ego;
+            ahead += d > 0.0 && d <= 320.0;
+            beyond += d > 320.0;
+            NS_TEST_ASSERT_MSG_EQ((d >= -50.0 && d <= 370.0), true, "member " << i << " at " << d);
+        }
+        NS_TEST_ASSERT_MSG_EQ(behind, 3u, "one vehicle behind per lane");
+        NS_TEST_ASSERT_MSG_EQ(ahead, 19u, "every vehicle up to dPred");
+        NS_TEST_ASSERT_MSG_EQ(beyond, 3u, "one edge vehicle per lane");
+        NS_TEST_ASSERT_MSG_EQ(scene.GetN(), 26u, "and the ego");
+        NS_TEST_ASSERT_MSG_EQ(intent.GetLastWindowSize(), 26u, "window size");
+
+        // The rearmost member behind the ego in lane 1 (955 m, 45 m behind the ego's rear at
+        // the same 25 m/s, desired speed 30 m/s): the model changes its speed; as an edge
+        // vehicle (WindowRear constant-speed) it keeps 25 m/s.
+        const uint32_t rear = st.IndexOf(st.GetId(ego) - 1);
+        intent.Predict(st, ego, 5.0, scene);
+        double vModel = scene.GetTrajectory(scene.Find(st.GetId(rear))).At(5.0).v;
+        intent.SetRearMotion(IntentPredictor::REAR_CONSTANT_SPEED);
+        intent.Predict(st, ego, 5.0, scene);
+        double vFrozen = scene.GetTrajectory(scene.Find(st.GetId(rear))).At(5.0).v;
+        NS_TEST_ASSERT_MSG_EQ_TOL(st.GetPosition(rear), sEgo - 50.0, 1e-9, "the one behind");
+        NS_TEST_ASSERT_MSG_NE(vModel, 25.0, "the model moves it");
+        NS_TEST_ASSERT_MSG_EQ_TOL(vFrozen, 25.0, 1e-12, "constant speed at the rear edge");
+        NS_TEST_ASSERT_MSG_EQ(intent.GetWindowOverlapCount(), 0u, "no overlap in the windows");
+    }
+};
+
+/**
+ * \ingroup intent-sharing-tests
  * \brief Predictor suite.
  */
 class PredictorTestSuite : public TestSuite
@@ -273,6 +411,8 @@ class PredictorTestSuite : public TestSuite
         AddTestCase(new BaselinePredictorTestCase, TestCase::QUICK);
         AddTestCase(new IntentExactTestCase, TestCase::QUICK);
         AddTestCase(new IntentWindowTestCase, TestCase::QUICK);
+        AddTestCase(new NeighbourSetTestCase, TestCase::QUICK);
+        AddTestCase(new IntentWindowMembersTestCase, TestCase::QUICK);
     }
 };
 

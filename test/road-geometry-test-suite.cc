@@ -42,16 +42,15 @@ class RoadGeometrySeamTestCase : public TestCase
         NS_TEST_ASSERT_MSG_EQ_TOL(road.Y(1, 0), 1.5 + 2.5 * 3.5, 1e-9, "y of lane 0, dir 1");
         NS_TEST_ASSERT_MSG_EQ(road.GlobalLane(1, 2), 5u, "global lane");
 
-        bool threw = false;
-        try
-        {
-            RoadGeometry bad(-1.0);
-        }
-        catch (const std::invalid_argument&)
-        {
-            threw = true;
-        }
-        NS_TEST_ASSERT_MSG_EQ(threw, true, "a negative length is refused");
+        NS_TEST_ASSERT_MSG_EQ(RoadGeometry::Check(-1.0, 3, 3.5, 2, 3.0).empty(),
+                              false,
+                              "a negative length is refused");
+        NS_TEST_ASSERT_MSG_EQ(RoadGeometry::Check(5000.0, 3, 3.5, 3, 3.0).empty(),
+                              false,
+                              "three directions are refused");
+        NS_TEST_ASSERT_MSG_EQ(RoadGeometry::Check(5000.0, 3, 3.5, 2, 3.0),
+                              std::string(),
+                              "the study's road is valid");
     }
 };
 

@@ -142,6 +142,180 @@ class StepperControlTestCase : public TestCase
 
 /**
  * \ingroup intent-sharing-tests
+ * \brief The RV profile's first phase lasts exactly 1 s in steps, wherever it starts.
+ */
+class StepperProfileStepsTestCase : public TestCase
+{
+  public:
+    StepperProfileStepsTestCase()
+        : TestCase("the RV profile decelerates for exactly 10 steps of 0.1 s, for start times on "
+                   "and off the step grid")
+    {
+    }
+
+  private:
+    /**
+     * \param startStep the step count of the state when the profile is imposed
+     * \param start the profile's start time [s]
+     * \param decel output: steps with the profile's deceleration applied
+     * \param active output: steps with the profile active
+     * \param firstStep output: step count before the first decelerated step
+     */
+    static void Run(uint64_t startStep,
+                    double start,
+                    uint32_t& decel,
+                    uint32_t& active,
+                    uint64_t& firstStep)
+    {
+        RoadGeometry road(5000.0, 1, 3.5, 1, true, 0.0);
+        TrafficState st(road);
+        st.SetTypes({VehicleParams()});
+        TrafficState::VehicleInit init;
+        init.desiredSpeed = 30.0;
+        init.speed = 30.0; // at v0 on a free road: the IDM asks for 0, the profile decides
+        st.Add(init);
+        st.SortLanes();
+        st.SetClock(startStep * 0.1, startStep);
+        st.ImposeProfile(0, AccelerationProfile::DecelerateThenHold(start, -2.0, 1.0, start + 3.0));
+        TrafficStepper stepper;
+        decel = 0;
+        active = 0;
+        firstStep = 0;
+        for (int k = 0; k < 40; ++k)
+        {
+            const uint64_t before = st.GetStep();
+            const bool on = st.GetProfile(0).IsActiveAt(st.GetTime());
+            stepper.Step(st);
+            if (st.GetAcceleration(0) == -2.0)
+            {
+                firstStep = decel == 0 ? before : firstStep;
+                ++decel;
+            }
+            active += on;
+        }
+    }
+
+    void DoRun() override
+    {
+        uint32_t wrongDecel = 0;
+        uint32_t wrongActive = 0;
+        uint32_t wrongStart = 0;
+        for (uint64_t j = 0; j < 3000; ++j)
+        {
+            const double onGrid = j * 0.1; // the state's clock
+            const double simulator = static_cast<double>(j * 100000000ULL) / 1e9; // ns clock
+            // On the grid (either clock, an ulp either way), and half a step off it.
+            const double starts[] = {onGrid, simulator, onGrid + 1e-12, onGrid - 1e-12};
+            for (double start : starts)
+            {
+                uint32_t decel;
+                uint32_t active;
+                uint64_t first;
+                Run(j, start, decel, active, first);
+                wrongDecel += decel != 10;
+                wrongActive += active != 30;
+                wrongStart += first != j;
+            }
+            uint32_t decel;
+            uint32_t active;
+            uint64_t first;
+            Run(j, onGrid + 0.05, decel, active, first);
+            wrongDecel += decel != 10;
+            wrongActive += active != 30;
+            wrongStart += first != j + 1; // starts at the first step after its start time
+        }
+        NS_TEST_ASSERT_MSG_EQ(wrongDecel, 0u, "start times whose first phase is not 10 steps");
+        NS_TEST_ASSERT_MSG_EQ(wrongActive, 0u, "start times whose profile is not 30 steps");
+        NS_TEST_ASSERT_MSG_EQ(wrongStart, 0u, "start times that start on the wrong step");
+    }
+};
+
+/**
+ * \ingroup intent-sharing-tests
+ * \brief The run-time safety invariant: overlaps are seen, counted and not hidden by the sort.
+ */
+class StepperOverlapTestCase : public TestCase
+{
+  public:
+    StepperOverlapTestCase()
+        : TestCase("overlaps are counted, a pass-through included; a frozen vehicle brakes for a "
+                   "vehicle that cuts in unless told not to")
+    {
+    }
+
+  private:
+    void DoRun() override
+    {
+        RoadGeometry road(5000.0, 2, 3.5, 1, true, 0.0);
+        VehicleParams car;
+        VehicleParams obstacle = car;
+        obstacle.vehicleClass = VehicleParams::OBSTACLE;
+
+        // A frozen vehicle at 30 m/s, 1 m behind a stopped obstacle: with frozenBrake off it
+        // drives through it. The sort then puts it ahead again; the counter must still see it.
+        for (bool brake : {false, true})
+        {
+            TrafficState st(road);
+            st.SetTypes({car, obstacle});
+            TrafficState::VehicleInit init;
+            init.desiredSpeed = 30.0;
+            init.speed = 30.0;
+            init.position = 100.0;
+            uint32_t f = st.Add(init);
+            init.id = 1;
+            init.type = 1;
+            init.speed = 0.0;
+            init.position = 100.0 + 5.0 + 20.0;
+            uint32_t o = st.Add(init);
+            st.SortLanes();
+            st.SetFrozen(f, true);
+            TrafficStepper::Config cfg;
+            cfg.frozenBrake = brake;
+            TrafficStepper stepper(cfg);
+            bool passed = false;
+            for (int k = 0; k < 30; ++k)
+            {
+                stepper.Step(st);
+                passed = passed || st.GetRoad().Signed(st.GetPosition(o), st.GetPosition(f)) > 0.0;
+            }
+            if (!brake)
+            {
+                NS_TEST_ASSERT_MSG_EQ(passed, true, "the frozen vehicle drove through");
+                NS_TEST_ASSERT_MSG_GT(stepper.GetOverlapCount(), 0u, "and it was counted");
+                uint64_t step;
+                uint32_t rear;
+                uint32_t front;
+                NS_TEST_ASSERT_MSG_EQ(stepper.GetFirstOverlap(step, rear, front), true, "first");
+                NS_TEST_ASSERT_MSG_EQ(rear, 0u, "the frozen vehicle is the rear one");
+                NS_TEST_ASSERT_MSG_EQ(front, 1u, "the obstacle the front one");
+            }
+            else
+            {
+                NS_TEST_ASSERT_MSG_EQ(passed, false, "a braking edge vehicle stops behind it");
+                NS_TEST_ASSERT_MSG_EQ(stepper.GetOverlapCount(), 0u, "no overlap");
+            }
+        }
+
+        // A state with two vehicles 3 m apart (front bumpers, 5 m long) overlaps.
+        TrafficState st(road);
+        st.SetTypes({car});
+        TrafficState::VehicleInit init;
+        init.desiredSpeed = 30.0;
+        init.position = 100.0;
+        st.Add(init);
+        init.id = 1;
+        init.position = 103.0;
+        st.Add(init);
+        init.id = 2;
+        init.lane = 1;
+        st.Add(init);
+        st.SortLanes();
+        NS_TEST_ASSERT_MSG_EQ(TrafficStepper::CountLaneOverlaps(st), 1u, "one overlapping pair");
+    }
+};
+
+/**
+ * \ingroup intent-sharing-tests
  * \brief Traffic stepper suite.
  */
 class TrafficStepperTestSuite : public TestSuite
@@ -152,6 +326,8 @@ class TrafficStepperTestSuite : public TestSuite
     {
         AddTestCase(new StepperSeamTestCase, TestCase::QUICK);
         AddTestCase(new StepperControlTestCase, TestCase::QUICK);
+        AddTestCase(new StepperProfileStepsTestCase, TestCase::QUICK);
+        AddTestCase(new StepperOverlapTestCase, TestCase::QUICK);
     }
 };
 

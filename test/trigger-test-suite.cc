@@ -3,10 +3,13 @@
  */
 
 #include "ns3/constant-speed-predictor.h"
+#include "ns3/idm-model.h"
 #include "ns3/lane-change-trigger.h"
 #include "ns3/test.h"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 using namespace ns3;
 
@@ -23,7 +26,9 @@ struct TriggerScene
     LaneChangeTrigger trigger;
     double shift = 0.0; //!< moves the whole scene along the road (for the seam)
 
-    TriggerScene()
+    /// \param set the neighbours the baseline knows
+    explicit TriggerScene(TrajectoryPredictor::NeighbourSet set = TrajectoryPredictor::STUDY)
+        : baseline(0.1, set)
     {
         VehicleParams car;
         VehicleParams truck = car;
@@ -81,6 +86,50 @@ class TriggerConditionsTestCase : public TestCase
         return sc.Check(ego);
     }
 
+  public:
+    /**
+     * \brief The intended lane-change time of the reference situation, computed by hand: the
+     * first 0.1 s grid time at which the RV on its profile (-2 m/s^2 for 1 s from 30 m/s,
+     * then 28 m/s), 10 m behind the ego's front bumper now, stays behind the ego's rear and
+     * brakes no harder than b_safe (4 m/s^2) behind it, while the ego's gain (free road in
+     * lane 1 against the IDM behind its leader at 24 m/s) exceeds a_th + a_bias (0.4 m/s^2).
+     * The ego and its leader keep their speeds (the baseline's forecast).
+     * \param rvDesiredSpeed the desired speed the trigger assumes for the RV [m/s]
+     * \return the intended time [s], or -1 if none within 5 s
+     */
+    static double HandIntendedTime(double rvDesiredSpeed)
+    {
+        const VehicleParams car;
+        const double sqrtAb = std::sqrt(car.maxAcceleration * car.comfortableDeceleration);
+        for (int k = 0; k <= 50; ++k)
+        {
+            const double t = 0.1 * k;
+            const double tb = std::min(t, 1.0);
+            const double sRv = 990.0 + 30.0 * tb - tb * tb + (30.0 - 2.0 * tb) * (t - tb);
+            const double vRv = 30.0 - 2.0 * tb;
+            const double sEgo = 1000.0 + 30.0 * t;
+            const double gapRv = sEgo - car.length - sRv;
+            // The RV behind the ego: IDM with its approach rate vRv - 30.
+            const double dynRv = vRv * car.timeGap + vRv * (vRv - 30.0) / (2.0 * sqrtAb);
+            const double starRv = car.minimumGap + std::max(0.0, dynRv);
+            const double accRv = car.maxAcceleration * (1.0 - std::pow(vRv / rvDesiredSpeed, 4)) -
+                                 car.maxAcceleration * std::pow(starRv / gapRv, 2);
+            // The ego: behind its leader (gap 35 - 6 t, approach 6 m/s) or on a free lane 1.
+            const double gapLead = 1040.0 + 24.0 * t - car.length - sEgo;
+            const double starEgo =
+                car.minimumGap + std::max(0.0, 30.0 * car.timeGap + 30.0 * 6.0 / (2.0 * sqrtAb));
+            const double freeEgo = car.maxAcceleration * (1.0 - std::pow(30.0 / 33.3, 4));
+            const double gain = car.maxAcceleration * std::pow(starEgo / gapLead, 2);
+            if (gapRv > 0.0 && accRv >= -car.safeDeceleration &&
+                gain > car.changeThreshold + car.keepRightBias && freeEgo > -car.safeDeceleration)
+            {
+                return t;
+            }
+        }
+        return -1.0;
+    }
+
+  private:
     void DoRun() override
     {
         // Both conditions hold: the trigger names the RV, the left lane and the times.
@@ -89,9 +138,8 @@ class TriggerConditionsTestCase : public TestCase
         NS_TEST_ASSERT_MSG_EQ(d.fire, true, "fires (reason " << int(d.reason) << ")");
         NS_TEST_ASSERT_MSG_EQ(d.rv, rv, "the RV is the left-lane follower");
         NS_TEST_ASSERT_MSG_EQ(d.targetLane, 1u, "overtaking to the left");
-        NS_TEST_ASSERT_MSG_EQ((d.intendedTime > 0.0 && d.intendedTime <= 5.0), true, "in 5 s");
-        NS_TEST_ASSERT_MSG_EQ_TOL(d.completionTime, d.intendedTime, 1e-12, "instant change");
-        NS_TEST_ASSERT_MSG_LT(d.obstructedTime, d.intendedTime + 1e-9, "obstructed first");
+        NS_TEST_ASSERT_MSG_EQ_TOL(d.intendedTime, HandIntendedTime(120.0 / 3.6), 1e-9, "by hand");
+        NS_TEST_ASSERT_MSG_EQ_TOL(d.obstructedTime, 0.0, 1e-9, "obstructed from now on");
 
         // The same across the seam: the decision does not depend on where the seam is.
         uint32_t rv2 = 0;
@@ -135,16 +183,23 @@ class TriggerConditionsTestCase : public TestCase
             sc.Add(2, 990.0, 30.0, 33.3);
             NS_TEST_ASSERT_MSG_EQ(sc.Check(ego).reason, LaneChangeTrigger::NO_TARGET, "truck");
         }
-        // The RV's deceleration would endanger its own follower, 25 m behind it.
+        // The RV's deceleration would endanger its own follower, 25 m behind it: seen with
+        // the extended neighbour set, which holds that follower; the study's set does not,
+        // so its trigger fires.
+        for (auto set : {TrajectoryPredictor::EXTENDED, TrajectoryPredictor::STUDY})
         {
-            TriggerScene sc;
+            TriggerScene sc(set);
             uint32_t ego = sc.Add(0, 1000.0, 30.0, 33.3);
             sc.Add(0, 1040.0, 24.0, 24.0);
             sc.Add(1, 990.0, 30.0, 33.3);
             sc.Add(1, 960.0, 30.0, 33.3);
+            sc.Add(1, 3000.0, 30.0, 33.3); // lane 1's leader (else the ring makes it the follower)
             LaneChangeTrigger::Decision x = sc.Check(ego);
-            NS_TEST_ASSERT_MSG_EQ(x.fire, false, "no trigger");
-            NS_TEST_ASSERT_MSG_EQ(x.reason, LaneChangeTrigger::RV_FOLLOWER, "RV follower unsafe");
+            const bool extended = set == TrajectoryPredictor::EXTENDED;
+            const LaneChangeTrigger::Reason expected =
+                extended ? LaneChangeTrigger::RV_FOLLOWER : LaneChangeTrigger::FIRED;
+            NS_TEST_ASSERT_MSG_EQ(x.fire, !extended, "trigger only without the follower");
+            NS_TEST_ASSERT_MSG_EQ(int(x.reason), int(expected), "RV follower unsafe, if known");
         }
         // Rightward changes only when both directions may trigger.
         {
@@ -167,6 +222,69 @@ class TriggerConditionsTestCase : public TestCase
 
 /**
  * \ingroup intent-sharing-tests
+ * \brief What the trigger assumes of a neighbour's driving model, and that it reads the type
+ * table it is given.
+ */
+class TriggerKnowledgeTestCase : public TestCase
+{
+  public:
+    TriggerKnowledgeTestCase()
+        : TestCase("trigger: neighbours' class defaults or true desired speed; a new type table "
+                   "of the same size is used")
+    {
+    }
+
+  private:
+    void DoRun() override
+    {
+        // The reference situation with an RV whose driver wants 30.5 m/s (class mean 33.3):
+        // behind the ego it accelerates less, so it brakes harder for the same gap and the
+        // change becomes safe later, but only if the trigger knows the true value.
+        auto make = [](TriggerScene& sc) {
+            uint32_t ego = sc.Add(0, 1000.0, 30.0, 33.3);
+            sc.Add(0, 1040.0, 24.0, 24.0);
+            sc.Add(1, 990.0, 30.0, 30.5);
+            return ego;
+        };
+        TriggerScene classDefaults;
+        uint32_t ego = make(classDefaults);
+        LaneChangeTrigger::Decision dc = classDefaults.Check(ego);
+        TriggerScene trueValues;
+        make(trueValues);
+        LaneChangeTrigger::Config c;
+        c.neighbourModel = LaneChangeTrigger::TRUE_VALUES;
+        trueValues.trigger.SetConfig(c);
+        LaneChangeTrigger::Decision dt = trueValues.Check(ego);
+        NS_TEST_ASSERT_MSG_EQ((dc.fire && dt.fire), true, "both fire");
+        NS_TEST_ASSERT_MSG_EQ_TOL(dc.intendedTime,
+                                  TriggerConditionsTestCase::HandIntendedTime(120.0 / 3.6),
+                                  1e-9,
+                                  "class defaults: the class mean desired speed");
+        NS_TEST_ASSERT_MSG_EQ_TOL(dt.intendedTime,
+                                  TriggerConditionsTestCase::HandIntendedTime(30.5),
+                                  1e-9,
+                                  "true values: the RV's own desired speed");
+        NS_TEST_ASSERT_MSG_GT(dt.intendedTime, dc.intendedTime + 0.05, "and later");
+
+        // The same trigger object, first with the default types, then with a table of the
+        // same size whose cars tolerate only 1 m/s^2 of braking: its decision must be that of
+        // a fresh trigger given the second table.
+        TriggerScene sc;
+        ego = make(sc);
+        sc.Check(ego);
+        std::vector<VehicleParams> strict = sc.world.GetTypes();
+        strict[0].safeDeceleration = 1.0;
+        LaneChangeTrigger::Decision reused = sc.trigger.Evaluate(sc.scene, strict, sc.stepper);
+        LaneChangeTrigger fresh;
+        LaneChangeTrigger::Decision first = fresh.Evaluate(sc.scene, strict, sc.stepper);
+        NS_TEST_ASSERT_MSG_EQ(reused.reason, first.reason, "same decision as a fresh trigger");
+        NS_TEST_ASSERT_MSG_EQ_TOL(reused.intendedTime, first.intendedTime, 1e-12, "same time");
+        NS_TEST_ASSERT_MSG_NE(first.intendedTime, dc.intendedTime, "the table matters here");
+    }
+};
+
+/**
+ * \ingroup intent-sharing-tests
  * \brief Trigger suite.
  */
 class TriggerTestSuite : public TestSuite
@@ -176,6 +294,7 @@ class TriggerTestSuite : public TestSuite
         : TestSuite("intent-sharing-trigger", UNIT)
     {
         AddTestCase(new TriggerConditionsTestCase, TestCase::QUICK);
+        AddTestCase(new TriggerKnowledgeTestCase, TestCase::QUICK);
     }
 };
 
