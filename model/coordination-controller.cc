@@ -56,8 +56,10 @@ CoordinationController::GetTypeId()
                           MakeDoubleAccessor(&CoordinationController::m_dPred),
                           MakeDoubleChecker<double>(0.0))
             .AddAttribute("WindowBehind",
-                          "intent and intent-v2x: vehicles kept behind the ego in each lane",
-                          UintegerValue(2),
+                          "intent and intent-v2x: vehicles kept behind the ego in each lane "
+                          "(the study's 'vehicles immediately behind': 1; 2 was the earlier "
+                          "default)",
+                          UintegerValue(1),
                           MakeUintegerAccessor(&CoordinationController::m_behind),
                           MakeUintegerChecker<uint32_t>())
             .AddAttribute("HistorySamples",
@@ -154,6 +156,46 @@ CoordinationController::GetTypeId()
                           UintegerValue(10),
                           MakeUintegerAccessor(&CoordinationController::m_distanceBins),
                           MakeUintegerChecker<uint32_t>(0, 1000))
+            .AddAttribute("Neighbours",
+                          "Baselines: the vehicles they know (study: the ego, its leader and "
+                          "follower in its lane and in each adjacent lane; extended: also the "
+                          "follower of each adjacent-lane follower)",
+                          EnumValue(TrajectoryPredictor::STUDY),
+                          MakeEnumAccessor(&CoordinationController::m_neighbours),
+                          MakeEnumChecker(TrajectoryPredictor::STUDY,
+                                          "study",
+                                          TrajectoryPredictor::EXTENDED,
+                                          "extended"))
+            .AddAttribute("NeighbourModel",
+                          "Trigger: the driving model it assumes for the ego's neighbours "
+                          "(class-defaults: the class mean desired speed, as a sensor cannot "
+                          "read a driver's; true-values: each vehicle's own)",
+                          EnumValue(LaneChangeTrigger::CLASS_DEFAULTS),
+                          MakeEnumAccessor(&CoordinationController::m_neighbourModel),
+                          MakeEnumChecker(LaneChangeTrigger::CLASS_DEFAULTS,
+                                          "class-defaults",
+                                          LaneChangeTrigger::TRUE_VALUES,
+                                          "true-values"))
+            .AddAttribute("WindowEdge",
+                          "Intent predictor: how the edge vehicle beyond DPred moves (braking: "
+                          "constant speed unless it must brake harder than comfortably; "
+                          "constant-speed: never brakes)",
+                          EnumValue(IntentPredictor::EDGE_BRAKING),
+                          MakeEnumAccessor(&CoordinationController::m_windowEdge),
+                          MakeEnumChecker(IntentPredictor::EDGE_BRAKING,
+                                          "braking",
+                                          IntentPredictor::EDGE_CONSTANT_SPEED,
+                                          "constant-speed"))
+            .AddAttribute("WindowRear",
+                          "Intent predictor: how the rearmost window member of each lane moves "
+                          "(model: the driving model, empty road behind it; constant-speed: "
+                          "an edge vehicle like the one beyond DPred)",
+                          EnumValue(IntentPredictor::REAR_MODEL),
+                          MakeEnumAccessor(&CoordinationController::m_windowRear),
+                          MakeEnumChecker(IntentPredictor::REAR_MODEL,
+                                          "model",
+                                          IntentPredictor::REAR_CONSTANT_SPEED,
+                                          "constant-speed"))
             .AddTraceSource("CoordinationStarted",
                             "The trigger fired: a coordination starts negotiating",
                             MakeTraceSourceAccessor(&CoordinationController::m_startedTrace),
@@ -222,6 +264,7 @@ namespace
 /// \return the trigger settings of the controller's attributes
 LaneChangeTrigger::Config
 TriggerConfig(MobilModel::Benefit benefit,
+              LaneChangeTrigger::NeighbourModel neighbourModel,
               bool overtakingOnly,
               double window,
               double rvDeceleration,
@@ -230,6 +273,7 @@ TriggerConfig(MobilModel::Benefit benefit,
 {
     LaneChangeTrigger::Config tc;
     tc.benefit = benefit;
+    tc.neighbourModel = neighbourModel;
     tc.overtakingOnly = overtakingOnly;
     tc.window = window;
     tc.rvDeceleration = rvDeceleration;
@@ -247,6 +291,7 @@ CoordinationController::CheckConfiguration() const
     mc.checkInterval = m_checkInterval.GetSeconds();
     mc.horizon = m_horizon.GetSeconds();
     return TriggerCheck::Validate(TriggerConfig(m_benefit,
+                                                m_neighbourModel,
                                                 m_directions == OVERTAKING,
                                                 m_window.GetSeconds(),
                                                 m_rvDeceleration,
@@ -273,15 +318,19 @@ CoordinationController::Install(Ptr<HighwayTraffic> traffic)
     switch (m_predictor)
     {
     case BASELINE:
-        m_predictorObj = std::make_unique<ConstantSpeedPredictor>(dt);
+        m_predictorObj = std::make_unique<ConstantSpeedPredictor>(dt, m_neighbours);
         break;
     case BASELINE_CA:
-        m_predictorObj = std::make_unique<ConstantAccelerationPredictor>(m_historySamples, dt);
-        break;
-    case INTENT:
         m_predictorObj =
-            std::make_unique<IntentPredictor>(traffic->GetStepper(), m_dPred, m_behind);
+            std::make_unique<ConstantAccelerationPredictor>(m_historySamples, dt, m_neighbours);
         break;
+    case INTENT: {
+        auto intent = std::make_unique<IntentPredictor>(traffic->GetStepper(), m_dPred, m_behind);
+        intent->SetEdgeMotion(m_windowEdge);
+        intent->SetRearMotion(m_windowRear);
+        m_predictorObj = std::move(intent);
+        break;
+    }
     case INTENT_V2X:
         break; // the planner is the predictor
     }
@@ -292,6 +341,7 @@ CoordinationController::Install(Ptr<HighwayTraffic> traffic)
     mc.prefilterRange = m_prefilterRange;
     mc.prefilterMargin = m_prefilterMargin;
     m_check = std::make_unique<TriggerCheck>(TriggerConfig(m_benefit,
+                                                           m_neighbourModel,
                                                            m_directions == OVERTAKING,
                                                            m_window.GetSeconds(),
                                                            m_rvDeceleration,

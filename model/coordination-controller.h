@@ -7,6 +7,8 @@
 
 #include "coordination-record.h"
 #include "highway-traffic.h"
+#include "intent-predictor.h"
+#include "lane-change-trigger.h"
 #include "mscm-message.h"
 #include "mscm-statistics.h"
 #include "trajectory-predictor.h"
@@ -278,6 +280,12 @@ class CoordinationController : public Object
     double m_prefilterMargin;        //!< pre-filter margin [m/s^2]
     double m_distanceBin;            //!< Intent delivery statistics: bin width [m]
     uint32_t m_distanceBins;         //!< number of bins (0: no statistics)
+
+    // What each predictor and the trigger may know (issue 9).
+    TrajectoryPredictor::NeighbourSet m_neighbours;     //!< baselines: neighbours known
+    LaneChangeTrigger::NeighbourModel m_neighbourModel; //!< trigger: neighbours' model
+    IntentPredictor::EdgeMotion m_windowEdge;           //!< intent: edge vehicle motion
+    IntentPredictor::RearMotion m_windowRear;           //!< intent: rearmost member motion
 
     TracedCallback<const CoordinationRecord&> m_startedTrace; //!< coordination triggered
     TracedCallback<const CoordinationRecord&> m_endedTrace;   //!< coordination ended
