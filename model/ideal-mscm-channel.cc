@@ -6,6 +6,7 @@
 
 #include "mscm-application.h"
 
+#include "ns3/boolean.h"
 #include "ns3/double.h"
 #include "ns3/log.h"
 #include "ns3/simulator.h"
@@ -39,7 +40,13 @@ IdealMscmChannel::GetTypeId()
                           "Probability that a delivery is lost (independently per receiver)",
                           DoubleValue(0.0),
                           MakeDoubleAccessor(&IdealMscmChannel::m_loss),
-                          MakeDoubleChecker<double>(0.0, 1.0));
+                          MakeDoubleChecker<double>(0.0, 1.0))
+            .AddAttribute("LossIntentsOnly",
+                          "Apply LossProbability to Intents only (protocol messages arrive): "
+                          "for studies of what lost Intents do to the predictions",
+                          BooleanValue(false),
+                          MakeBooleanAccessor(&IdealMscmChannel::m_lossIntentsOnly),
+                          MakeBooleanChecker());
     return tid;
 }
 
@@ -106,10 +113,12 @@ IdealMscmChannel::Send(uint32_t sender, const CoordinationController::Decoded& d
 void
 IdealMscmChannel::Deliver(uint32_t sender, CoordinationController::Decoded d)
 {
+    const bool lossy =
+        m_loss > 0.0 && (!m_lossIntentsOnly || d.message->type == MscmMessage::INTENT);
     for (uint32_t id = 0; id < m_apps.size(); ++id)
     {
         if (id != sender && m_apps[id] && m_controller->Distance(sender, id) <= m_range &&
-            (m_loss <= 0.0 || m_random->GetValue() >= m_loss))
+            (!lossy || m_random->GetValue() >= m_loss))
         {
             m_apps[id]->Deliver(d);
         }

@@ -75,6 +75,7 @@ class IdealMscmChannel : public Object
     double m_range;                           //!< reach [m]
     Time m_delay;                             //!< delivery delay
     double m_loss;                            //!< loss probability per delivery
+    bool m_lossIntentsOnly;                   //!< the loss applies to Intents only
     Ptr<UniformRandomVariable> m_random;      //!< losses
 };
 

@@ -56,7 +56,7 @@ IntentV2xPredictor::Select(const TrafficState& world, uint32_t ego)
     m_candidates.clear();
 
     // 1. What the sensors see now: position, speed, lane and class of the nearest vehicles.
-    NearestNeighbours(world, ego, m_sensed);
+    NearestNeighbours(world, ego, STUDY, m_sensed);
     for (uint32_t j : m_sensed)
     {
         if (j == ego)
