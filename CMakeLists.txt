@@ -7,6 +7,14 @@
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # The module object library does not inherit the include path of the Eigen3::Eigen target.
 include_directories(${EIGEN3_INCLUDE_DIRS})
+# Outcomes are written with SQLite's C API (libsqlite3-dev; utils/bootstrap.sh installs it).
+find_package(SQLite3 REQUIRED)
+include_directories(${SQLite3_INCLUDE_DIRS})
+
+# Recorded with every run (runs.module_version, runs.ns3_version).
+set(INTENT_SHARING_VERSION 0.1)
+add_definitions(-DINTENT_SHARING_VERSION="${INTENT_SHARING_VERSION}"
+                -DINTENT_SHARING_NS3_VERSION="${NS3_VER}")
 
 set(intent_sharing_sources
     model/road-geometry.cc
@@ -27,7 +35,9 @@ set(intent_sharing_sources
     model/coordination-manager.cc
     model/coordination-controller.cc
     model/mscm-message.cc
+    model/outcome-database.cc
     helper/highway-traffic-helper.cc
+    helper/run-parameters.cc
 )
 
 set(intent_sharing_headers
@@ -54,7 +64,9 @@ set(intent_sharing_headers
     model/coordination-controller.h
     model/mscm-message.h
     model/mscm-statistics.h
+    model/outcome-database.h
     helper/highway-traffic-helper.h
+    helper/run-parameters.h
 )
 
 set(intent_sharing_test_sources
@@ -67,6 +79,7 @@ set(intent_sharing_test_sources
     test/predictor-test-suite.cc
     test/trigger-test-suite.cc
     test/coordination-test-suite.cc
+    test/outcome-database-test-suite.cc
 )
 
 build_lib(
@@ -78,5 +91,6 @@ build_lib(
                     ${libmobility}
                     ${libcore}
                     Eigen3::Eigen
+                    SQLite::SQLite3
   TEST_SOURCES ${intent_sharing_test_sources}
 )

@@ -2,7 +2,9 @@
 # SPDX-License-Identifier: GPL-2.0-only
 """./test.py at the root of the intent-sharing clone: builds the managed ns-3.37 tree when needed
 (the "default" profile: optimized -O2 code with asserts and logs on) and runs ns-3's test.py
-over this module's test suites and the example runs listed in test/examples-to-run.py.
+over this module's test suites and the example runs listed in test/examples-to-run.py, then the
+Python tests of the campaign and report scripts (scenarios/test_*.py) unless a suite or an
+example is selected.
 
 Any option is passed to ns-3's test.py (for example --suite=intent-sharing-road, -v,
 --fullness=EXTENSIVE). Exits non-zero on any failure and ends with "N passed, M failed".
@@ -12,6 +14,7 @@ import os
 import re
 import subprocess
 import sys
+import unittest
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "utils"))
 import managed_tree  # noqa: E402
@@ -19,6 +22,49 @@ import managed_tree  # noqa: E402
 RESULT = re.compile(r"^(?:\[\d+/\d+\] )?(PASS|FAIL|CRASH|SKIP|VALGR|IGNORE)\b[^:]*: (TestSuite|Example) (\S+)")
 # Only this module's suites and examples count (the tree may hold a few suites of others).
 OURS = re.compile(r"^(intent-sharing|contrib/intent-sharing/)")
+
+
+SELECTING = ("--suite", "-s", "--example", "-e", "--constrain", "-c", "--pyexample", "-u")
+
+
+def selects(argv):
+    """Whether the arguments pick particular ns-3 suites or examples."""
+    return any(a.split("=", 1)[0] in SELECTING for a in argv)
+
+
+class _Result(unittest.TextTestResult):
+    """Prints one ns-3-style line per Python test."""
+
+    def _line(self, status, test):
+        self.stream.write("%s: Python scenarios %s\n" % (status, test.id()))
+        self.stream.flush()
+
+    def addSuccess(self, test):
+        unittest.TestResult.addSuccess(self, test)
+        self._line("PASS", test)
+
+    def addFailure(self, test, err):
+        unittest.TestResult.addFailure(self, test, err)
+        self._line("FAIL", test)
+
+    def addError(self, test, err):
+        unittest.TestResult.addError(self, test, err)
+        self._line("CRASH", test)
+
+    def addSkip(self, test, reason):
+        unittest.TestResult.addSkip(self, test, reason)
+        self._line("SKIP", test)
+
+
+def python_tests():
+    """Runs scenarios/test_*.py; returns (passed, failed, skipped)."""
+    here = os.path.join(os.path.dirname(os.path.abspath(__file__)), "scenarios")
+    suite = unittest.defaultTestLoader.discover(here, pattern="test_*.py", top_level_dir=here)
+    runner = unittest.TextTestRunner(stream=sys.stdout, resultclass=_Result, verbosity=0)
+    result = runner.run(suite)
+    failed = len(result.failures) + len(result.errors)
+    skipped = len(result.skipped)
+    return result.testsRun - failed - skipped, failed, skipped
 
 
 def main():
@@ -50,6 +96,9 @@ def main():
         return rc
     if rc != 0 and passed + failed == 0:
         failed = 1  # ns-3's test.py failed before running anything: count it
+    if not selects(argv):
+        p, f, s = python_tests()
+        passed, failed, skipped = passed + p, failed + f, skipped + s
     print("%d passed, %d failed%s" % (passed, failed, ", %d skipped" % skipped if skipped else ""))
     if passed + failed == 0:
         print("intent-sharing: no test ran", file=sys.stderr)

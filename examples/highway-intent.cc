@@ -7,10 +7,11 @@
  * \ingroup intent-sharing
  * The study's scenario: a periodic six-lane highway with IDM + MOBIL traffic of cars and
  * trucks, with or without an obstacle, where every vehicle checks every 100 ms whether to
- * start a coordinated lane change, with the chosen predictor (ideal channel). Prints, for the
- * time after the warm-up: vehicles, mean speed and flow per lane, lane changes per
- * vehicle-hour, successful and unsuccessful coordinations per vehicle-hour and in percent,
- * and quantiles of intended minus actual lane-change time.
+ * start a coordinated lane change, with the chosen predictor. Writes the run's outcomes to an
+ * SQLite database (--db, default outcomes.db) and prints, for the time after the warm-up:
+ * vehicles, mean speed and flow per lane, lane changes per vehicle-hour, successful and
+ * unsuccessful coordinations per vehicle-hour and in percent, and quantiles of intended minus
+ * actual lane-change time. Progress goes to stderr (off with --quiet).
  *
  *   ./ns3 run highway-intent --density=25 --predictor=intent --duration=300
  */
@@ -18,12 +19,20 @@
 #include "ns3/core-module.h"
 #include "ns3/highway-traffic-helper.h"
 #include "ns3/intent-sharing-module.h"
+#include "ns3/outcome-database.h"
+#include "ns3/run-parameters.h"
 
 #include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <ctime>
 #include <iomanip>
 #include <iostream>
 #include <map>
-#include <stdexcept>
+#include <regex>
+#include <sstream>
 #include <vector>
 
 using namespace ns3;
@@ -32,6 +41,24 @@ NS_LOG_COMPONENT_DEFINE("HighwayIntent");
 
 namespace
 {
+
+/**
+ * \param text a number as written on the command line
+ * \param value output
+ * \return true if the whole text is one finite number (strtod would take "25x" as 25)
+ */
+bool
+ParseNumber(const std::string& text, double& value)
+{
+    if (text.empty() || std::isspace(static_cast<unsigned char>(text[0])))
+    {
+        return false;
+    }
+    char* end = nullptr;
+    errno = 0;
+    value = std::strtod(text.c_str(), &end);
+    return errno == 0 && end == text.c_str() + text.size() && std::isfinite(value);
+}
 
 /// Every parameter of a run, filled from the command line and checked before anything runs.
 struct Parameters
@@ -46,10 +73,62 @@ struct Parameters
     double dPred = 500.0;                  //!< intent window ahead [m]
     std::string benefit = "own-gain";      //!< own-gain | full-incentive
     std::string directions = "overtaking"; //!< overtaking | both
+    std::string channel = "ideal";         //!< ideal | wave
+    std::string pcap;                      //!< pcap file prefix (empty: none)
+    std::string db = "outcomes.db";        //!< outcome database (empty: none)
+    bool quiet = false;                    //!< no progress on stderr
 
-    /// \return an empty string if valid, else what is wrong
-    std::string Validate() const
+    /// \brief Registers every option, all taken as text (CommandLine would read "25x" as 25
+    /// and "my file.db" as "my"); Check parses and validates them.
+    /// \param cmd the command line
+    void AddTo(CommandLine& cmd)
     {
+        AddText(cmd, "scenario", "no-obstacle or obstacle", scenario);
+        AddNumber(cmd, "density", "vehicles per km per lane", density);
+        AddNumber(cmd, "duration", "measured time after the warm-up [s]", duration);
+        AddNumber(cmd, "warmup", "warm-up before measuring [s]", warmup);
+        AddNumber(cmd, "length", "road length [m] (the obstacle is at half of it)", length);
+        AddNumber(cmd, "truckShare", "share of trucks", truckShare);
+        AddText(cmd, "predictor", "baseline, baseline-ca or intent", predictor);
+        AddNumber(cmd, "dPred", "intent predictor window ahead of the ego [m]", dPred);
+        AddText(cmd, "benefit", "own-gain or full-incentive", benefit);
+        AddText(cmd, "directions", "overtaking or both", directions);
+        AddText(cmd, "channel", "ideal (instant, lossless) or wave (IEEE 802.11p)", channel);
+        AddText(cmd, "pcap", "pcap file prefix of the radio (empty: none; needs wave)", pcap);
+        AddText(cmd, "db", "outcome database (SQLite; --db= writes none)", db);
+        cmd.AddValue("quiet",
+                     "no progress on stderr",
+                     MakeBoundCallback(&Parameters::Store, &m_text["quiet"]),
+                     "false");
+    }
+
+    /// \return an empty string if every option is valid, else what is wrong
+    std::string Check()
+    {
+        for (const auto& [name, target] : m_numbers)
+        {
+            const Text& t = m_text[name];
+            if (t.given && !ParseNumber(t.text, *target))
+            {
+                return "--" + name + "=" + t.text + ": not a number";
+            }
+        }
+        const Text& q = m_text["quiet"];
+        if (q.given)
+        {
+            if (q.text.empty() || q.text == "true" || q.text == "1")
+            {
+                quiet = true;
+            }
+            else if (q.text == "false" || q.text == "0")
+            {
+                quiet = false;
+            }
+            else
+            {
+                return "--quiet=" + q.text + ": use --quiet, --quiet=true or --quiet=false";
+            }
+        }
         if (scenario != "no-obstacle" && scenario != "obstacle")
         {
             return "unknown --scenario=" + scenario + " (use no-obstacle or obstacle)";
@@ -79,9 +158,10 @@ struct Parameters
         {
             return "unknown --predictor=" + predictor + " (use baseline, baseline-ca or intent)";
         }
-        if (!(dPred > 0.0))
+        if (!(dPred > 0.0 && dPred < length))
         {
-            return "--dPred must be > 0 m";
+            return "--dPred must be within (0, " + RunParameters::FormatDouble(length) +
+                   ") m: more than zero and less than the road (--length)";
         }
         if (benefit != "own-gain" && benefit != "full-incentive")
         {
@@ -91,16 +171,185 @@ struct Parameters
         {
             return "unknown --directions=" + directions + " (use overtaking or both)";
         }
+        if (channel == "wave")
+        {
+            return "--channel=wave: the IEEE 802.11p channel is not available in this build "
+                   "(use --channel=ideal)";
+        }
+        if (channel != "ideal")
+        {
+            return "unknown --channel=" + channel + " (use ideal or wave)";
+        }
+        if (!pcap.empty())
+        {
+            return "--pcap=" + pcap +
+                   ": the ideal channel sends no packets to capture (needs "
+                   "--channel=wave)";
+        }
         return "";
     }
+
+    /// \brief Records every option. \param rp the run's parameters
+    void Record(RunParameters& rp) const
+    {
+        rp.AddOption("scenario", scenario);
+        for (const auto& [name, target] : m_numbers)
+        {
+            rp.AddOption(name, RunParameters::FormatDouble(*target));
+        }
+        rp.AddOption("predictor", predictor);
+        rp.AddOption("benefit", benefit);
+        rp.AddOption("directions", directions);
+        rp.AddOption("channel", channel);
+        // Where outputs go and what the console shows change no result.
+        rp.AddOption("pcap", pcap, false);
+        rp.AddOption("db", db, false);
+        rp.AddOption("quiet", quiet ? "true" : "false", false);
+    }
+
+  private:
+    /// An option's text as given.
+    struct Text
+    {
+        bool given = false; //!< on the command line
+        std::string text;   //!< its value
+    };
+
+    /// \brief CommandLine callback: keeps the text. \param t where \param v the text
+    /// \return true (checked later, with a clear message)
+    static bool Store(Text* t, std::string v)
+    {
+        t->given = true;
+        t->text = v;
+        return true;
+    }
+
+    /// \brief CommandLine callback: the text as given. \param t where \param v the text
+    /// \return true
+    static bool StoreString(std::string* t, std::string v)
+    {
+        *t = v;
+        return true;
+    }
+
+    /// \brief Registers a text option.
+    void AddText(CommandLine& cmd, const std::string& name, const std::string& help, std::string& v)
+    {
+        cmd.AddValue(name, help, MakeBoundCallback(&Parameters::StoreString, &v), v);
+    }
+
+    /// \brief Registers a number option taken as text.
+    void AddNumber(CommandLine& cmd, const std::string& name, const std::string& help, double& v)
+    {
+        m_numbers.emplace_back(name, &v);
+        cmd.AddValue(name,
+                     help,
+                     MakeBoundCallback(&Parameters::Store, &m_text[name]),
+                     RunParameters::FormatDouble(v));
+    }
+
+    std::map<std::string, Text> m_text;                     //!< option texts (stable nodes)
+    std::vector<std::pair<std::string, double*>> m_numbers; //!< number options
 };
 
-/// Space-mean speed per lane, sampled at every traffic step after the warm-up.
+/**
+ * \brief Checks number, time and enum values of attributes and global values on the command
+ * line, before CommandLine parses them: ns-3 aborts (exit 134) on "--RngRun=3x",
+ * "--ns3::HighwayTraffic::CarTimeGap=1.2x", a time it cannot read or an unknown enum name.
+ * \param argc argument count
+ * \param argv arguments
+ * \return an empty string if every such value is well formed, else what is wrong
+ */
+std::string
+CheckAttributeValues(int argc, char* argv[])
+{
+    static const std::regex time(
+        "[+-]?([0-9]+\\.?[0-9]*|\\.[0-9]+)([eE][+-]?[0-9]+)?(s|ms|us|ns|ps|fs|min|h|d|y)?");
+    for (int i = 1; i < argc; ++i)
+    {
+        const std::string arg = argv[i];
+        const size_t start = arg.find_first_not_of('-');
+        const size_t eq = arg.find('=');
+        if (arg.rfind("-", 0) != 0 || start == std::string::npos || eq == std::string::npos)
+        {
+            continue;
+        }
+        const std::string name = arg.substr(start, eq - start);
+        const std::string value = arg.substr(eq + 1);
+        Ptr<const AttributeChecker> checker;
+        const size_t colons = name.rfind("::");
+        if (colons != std::string::npos)
+        {
+            TypeId tid;
+            TypeId::AttributeInformation info;
+            if (TypeId::LookupByNameFailSafe(name.substr(0, colons), &tid) &&
+                tid.LookupAttributeByName(name.substr(colons + 2), &info))
+            {
+                checker = info.checker;
+            }
+        }
+        else
+        {
+            for (auto g = GlobalValue::Begin(); g != GlobalValue::End(); ++g)
+            {
+                if ((*g)->GetName() == name)
+                {
+                    checker = (*g)->GetChecker();
+                }
+            }
+        }
+        if (!checker)
+        {
+            continue; // a program option, or unknown: CommandLine reports it
+        }
+        const std::string type = checker->GetValueTypeName();
+        double number;
+        std::string expected;
+        if (type == "ns3::DoubleValue" && !ParseNumber(value, number))
+        {
+            expected = "a number";
+        }
+        else if (type == "ns3::UintegerValue" || type == "ns3::IntegerValue")
+        {
+            // Digits only, after a sign for signed attributes.
+            const size_t first = type == "ns3::IntegerValue" && value.rfind("-", 0) == 0 ? 1 : 0;
+            if (value.size() <= first ||
+                value.find_first_not_of("0123456789", first) != std::string::npos)
+            {
+                expected = type == "ns3::IntegerValue" ? "an integer" : "a non-negative integer";
+            }
+        }
+        else if (type == "ns3::TimeValue" && !std::regex_match(value, time))
+        {
+            expected = "a time (a number and a unit: s, ms, us, ns, min, h, ...)";
+        }
+        else if (type == "ns3::EnumValue")
+        {
+            // The names, separated by '|' (ns-3 asserts on an unknown one).
+            const std::string names = "|" + checker->GetUnderlyingTypeInformation() + "|";
+            if (value.find('|') != std::string::npos ||
+                names.find("|" + value + "|") == std::string::npos)
+            {
+                expected = "one of " + checker->GetUnderlyingTypeInformation();
+            }
+        }
+        if (!expected.empty())
+        {
+            return "--" + name + "=" + value + ": not " + expected;
+        }
+    }
+    return "";
+}
+
+/// Traffic figures per lane after the warm-up.
 struct LaneStats
 {
-    std::vector<double> speedSum;  //!< sum of speeds per global lane
-    std::vector<uint64_t> samples; //!< vehicle samples per global lane
-    bool measuring = false;        //!< after the warm-up
+    std::vector<double> speedSum;     //!< sum of speeds per global lane
+    std::vector<uint64_t> samples;    //!< vehicle samples per global lane
+    std::vector<uint64_t> changesOut; //!< lane changes leaving each global lane
+    std::vector<uint64_t> changesIn;  //!< lane changes entering each global lane
+    uint32_t lanesPerDirection = 0;   //!< lanes of a direction
+    bool measuring = false;           //!< after the warm-up
 
     /// \param traffic the traffic, at the end of a step
     void Sample(Ptr<const HighwayTraffic> traffic)
@@ -120,28 +369,116 @@ struct LaneStats
             ++samples[st.GetGlobalLane(i)];
         }
     }
+
+    /// \brief LaneChange trace sink.
+    void LaneChanged(uint32_t id, uint32_t direction, uint32_t from, uint32_t to, bool directed)
+    {
+        if (measuring)
+        {
+            ++changesOut[direction * lanesPerDirection + from];
+            ++changesIn[direction * lanesPerDirection + to];
+        }
+    }
 };
+
+/// Progress on stderr: simulated time, speed, coordinations so far and time left.
+struct Progress
+{
+    std::chrono::steady_clock::time_point start; //!< wall clock at the start
+    std::chrono::steady_clock::time_point last;  //!< last line printed
+    double end = 0.0;                            //!< simulated end [s]
+    double warmup = 0.0;                         //!< end of the warm-up [s]
+    uint64_t coordinations = 0;                  //!< triggered after the warm-up
+    uint64_t steps = 0;                          //!< traffic steps so far
+    bool quiet = false;                          //!< print nothing
+
+    /// \return wall-clock seconds since the start
+    double Elapsed() const
+    {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
+
+    /// \brief CoordinationStarted trace sink.
+    void Started(const CoordinationRecord& r)
+    {
+        if (r.triggerTime + 1e-9 >= warmup)
+        {
+            ++coordinations;
+        }
+    }
+
+    /// \brief Step trace sink: a line every few wall-clock seconds.
+    void Step(Ptr<const HighwayTraffic>)
+    {
+        if (quiet || ++steps % 10 != 0)
+        {
+            return;
+        }
+        const auto now = std::chrono::steady_clock::now();
+        if (now - last < std::chrono::seconds(5))
+        {
+            return;
+        }
+        last = now;
+        const double t = Simulator::Now().GetSeconds();
+        const double wall = Elapsed();
+        const double speed = wall > 0.0 ? t / wall : 0.0;
+        std::cerr << std::fixed << std::setprecision(1) << "highway-intent: " << t << " of " << end
+                  << " s simulated" << (t < warmup ? " (warm-up)" : "") << ", " << speed << " s/s, "
+                  << coordinations << " coordinations, about "
+                  << (speed > 0.0 ? (end - t) / speed : 0.0) << " s left" << std::endl;
+        std::cerr.unsetf(std::ios::floatfield);
+    }
+};
+
+/// \return the current UTC time in ISO 8601 with microseconds
+std::string
+UtcNow()
+{
+    const auto now = std::chrono::system_clock::now();
+    const std::time_t t = std::chrono::system_clock::to_time_t(now);
+    const auto us =
+        std::chrono::duration_cast<std::chrono::microseconds>(now.time_since_epoch()).count() %
+        1000000;
+    std::tm tm;
+    gmtime_r(&t, &tm);
+    char buffer[40];
+    std::strftime(buffer, sizeof(buffer), "%Y-%m-%dT%H:%M:%S", &tm);
+    std::ostringstream os;
+    os << buffer << "." << std::setw(6) << std::setfill('0') << us << "Z";
+    return os.str();
+}
 
 } // namespace
 
 int
 main(int argc, char* argv[])
 {
+    const auto wallStart = std::chrono::steady_clock::now();
     Parameters p;
     CommandLine cmd(__FILE__);
-    cmd.AddValue("scenario", "no-obstacle or obstacle", p.scenario);
-    cmd.AddValue("density", "vehicles per km per lane", p.density);
-    cmd.AddValue("duration", "measured time after the warm-up [s]", p.duration);
-    cmd.AddValue("warmup", "warm-up before measuring [s]", p.warmup);
-    cmd.AddValue("length", "road length [m]", p.length);
-    cmd.AddValue("truckShare", "share of trucks", p.truckShare);
-    cmd.AddValue("predictor", "baseline, baseline-ca or intent", p.predictor);
-    cmd.AddValue("dPred", "intent predictor window ahead of the ego [m]", p.dPred);
-    cmd.AddValue("benefit", "own-gain or full-incentive", p.benefit);
-    cmd.AddValue("directions", "overtaking or both", p.directions);
+    p.AddTo(cmd);
+    // 1. Everything is checked before anything runs or is written.
+    std::string error = CheckAttributeValues(argc, argv);
+    if (!error.empty())
+    {
+        std::cerr << "highway-intent: " << error << std::endl;
+        return 1;
+    }
     cmd.Parse(argc, argv);
+    error = p.Check();
+    if (!error.empty())
+    {
+        std::cerr << "highway-intent: " << error << std::endl;
+        return 1;
+    }
 
-    std::string error = p.Validate();
+    Ptr<CoordinationController> coordination = CreateObject<CoordinationController>();
+    coordination->SetAttribute("Predictor", StringValue(p.predictor));
+    coordination->SetAttribute("DPred", DoubleValue(p.dPred));
+    coordination->SetAttribute("Benefit", StringValue(p.benefit));
+    coordination->SetAttribute("Directions", StringValue(p.directions));
+    error = coordination->CheckConfiguration();
     if (!error.empty())
     {
         std::cerr << "highway-intent: " << error << std::endl;
@@ -159,27 +496,66 @@ main(int argc, char* argv[])
     {
         return 1;
     }
-    NodeContainer vehicles = helper.Install(traffic);
+    {
+        // Trucks keep to the lanes up to TruckHighestLane: a larger share cannot be placed.
+        UintegerValue highest;
+        UintegerValue lanes;
+        traffic->GetAttribute("TruckHighestLane", highest);
+        traffic->GetAttribute("LanesPerDirection", lanes);
+        const auto truckLanes = std::min<uint64_t>(highest.Get() + 1, lanes.Get());
+        const double maxShare = static_cast<double>(truckLanes) / lanes.Get();
+        if (p.truckShare > maxShare + 1e-12)
+        {
+            std::cerr << "highway-intent: --truckShare=" << p.truckShare << " does not fit: "
+                      << "trucks may use " << truckLanes << " of the " << lanes.Get()
+                      << " lanes (ns3::HighwayTraffic::TruckHighestLane=" << highest.Get()
+                      << "), so the share is at most " << maxShare << std::endl;
+            return 1;
+        }
+    }
+    if (!p.db.empty())
+    {
+        error = OutcomeDatabase::CheckPath(p.db);
+        if (!error.empty())
+        {
+            std::cerr << "highway-intent: --db=" << p.db << ": " << error << std::endl;
+            return 1;
+        }
+    }
 
-    Ptr<CoordinationController> coordination = CreateObject<CoordinationController>();
-    coordination->SetAttribute("Predictor", StringValue(p.predictor));
-    coordination->SetAttribute("DPred", DoubleValue(p.dPred));
-    coordination->SetAttribute("Benefit", StringValue(p.benefit));
-    coordination->SetAttribute("Directions", StringValue(p.directions));
+    // 2. The run's identity: every option, global value and attribute.
+    RunParameters parameters;
+    p.Record(parameters);
+    parameters.AddGlobalValues();
+    parameters.AddObject(traffic);
+    parameters.AddObject(coordination);
+
+    NodeContainer vehicles = helper.Install(traffic);
     coordination->Install(traffic);
 
     const RoadGeometry& road = traffic->GetRoad();
     LaneStats stats;
     stats.speedSum.assign(road.GetTotalLanes(), 0.0);
     stats.samples.assign(road.GetTotalLanes(), 0);
+    stats.changesOut.assign(road.GetTotalLanes(), 0);
+    stats.changesIn.assign(road.GetTotalLanes(), 0);
+    stats.lanesPerDirection = road.GetLanesPerDirection();
     traffic->TraceConnectWithoutContext("Step", MakeCallback(&LaneStats::Sample, &stats));
+    traffic->TraceConnectWithoutContext("LaneChange",
+                                        MakeCallback(&LaneStats::LaneChanged, &stats));
+    Progress progress;
+    progress.start = wallStart;
+    progress.last = std::chrono::steady_clock::now();
+    progress.end = p.warmup + p.duration;
+    progress.warmup = p.warmup;
+    progress.quiet = p.quiet;
+    traffic->TraceConnectWithoutContext("Step", MakeCallback(&Progress::Step, &progress));
+    coordination->TraceConnectWithoutContext("CoordinationStarted",
+                                             MakeCallback(&Progress::Started, &progress));
     Simulator::Schedule(Seconds(p.warmup), [&stats, traffic]() {
         traffic->ResetCounters();
         stats.measuring = true;
     });
-    traffic->Start();
-    Simulator::Stop(Seconds(p.warmup + p.duration));
-    Simulator::Run();
 
     const TrafficState& st = traffic->GetState();
     uint32_t cars = 0;
@@ -189,27 +565,68 @@ main(int argc, char* argv[])
         cars += st.GetParams(i).vehicleClass == VehicleParams::CAR;
         trucks += st.GetParams(i).vehicleClass == VehicleParams::TRUCK;
     }
-    double vehicleHours = (cars + trucks) * p.duration / 3600.0;
-    std::cout << "highway-intent: scenario " << p.scenario << ", density " << p.density
-              << " veh/km/lane, road " << p.length << " m, RngRun " << RngSeedManager::GetRun()
-              << "\n"
-              << "vehicles: " << cars + trucks << " (" << cars << " cars, " << trucks << " trucks)"
-              << (traffic->GetObstacleId() != TrafficState::NONE ? " + obstacle" : "")
-              << ", warm-up " << p.warmup << " s, measured " << p.duration << " s\n"
-              << "direction lane  mean speed [km/h]  flow [veh/h]\n";
-    std::cout << std::fixed << std::setprecision(1);
-    for (uint32_t gl = 0; gl < road.GetTotalLanes(); ++gl)
-    {
-        double v = stats.samples[gl] ? stats.speedSum[gl] / stats.samples[gl] * 3.6 : 0.0;
-        double flow = traffic->GetCrossings()[gl] / p.duration * 3600.0;
-        std::cout << std::setw(9) << gl / road.GetLanesPerDirection() << std::setw(5)
-                  << gl % road.GetLanesPerDirection() << std::setw(19) << v << std::setw(14) << flow
-                  << "\n";
-    }
-    std::cout << "lane changes per vehicle-hour: " << traffic->GetLaneChangeCount() / vehicleHours
-              << "\n";
+    const double vehicleHours = (cars + trucks) * p.duration / 3600.0;
 
-    // Coordinations triggered after the warm-up and ended before the end of the run.
+    OutcomeDatabase::Run run;
+    run.runId = parameters.GetRunId();
+    run.configId = parameters.GetConfigId();
+    run.scenario = p.scenario;
+    run.density = p.density;
+    run.predictor = p.predictor;
+    run.channel = p.channel;
+    run.dPred = p.dPred;
+    run.benefit = p.benefit;
+    run.directions = p.directions;
+    run.seed = RngSeedManager::GetSeed();
+    run.run = RngSeedManager::GetRun();
+    run.duration = p.duration;
+    run.warmup = p.warmup;
+    run.length = p.length;
+    run.vehicles = cars + trucks;
+    run.vehicleHours = vehicleHours;
+    run.ns3Version = RunParameters::GetNs3Version();
+    run.moduleVersion = RunParameters::GetModuleVersion();
+    run.parameters = parameters.ToJson();
+    run.startedAt = UtcNow();
+    for (int i = 0; i < argc; ++i)
+    {
+        run.commandLine += (i ? " " : "") + std::string(argv[i]);
+    }
+
+    // 3. A `running` row first; everything else with `complete` at the end.
+    std::unique_ptr<OutcomeDatabase> db;
+    if (!p.db.empty())
+    {
+        try
+        {
+            db = std::make_unique<OutcomeDatabase>(p.db);
+            db->BeginRun(run);
+        }
+        catch (const std::runtime_error& e)
+        {
+            std::cerr << "highway-intent: --db=" << p.db << ": " << e.what() << std::endl;
+            return 1;
+        }
+    }
+    try
+    {
+        traffic->Start();
+        Simulator::Stop(Seconds(p.warmup + p.duration));
+        Simulator::Run();
+    }
+    catch (const std::exception& e)
+    {
+        std::cerr << "highway-intent: the run failed at " << Simulator::Now().GetSeconds()
+                  << " s: " << e.what() << std::endl;
+        if (db)
+        {
+            db->FailRun(run.runId, e.what(), progress.Elapsed());
+        }
+        return 1;
+    }
+
+    // 4. Outcomes: coordinations triggered after the warm-up and ended before the end.
+    OutcomeDatabase::Results results;
     uint32_t ok = 0;
     uint32_t failedNegotiation = 0;
     uint32_t failedExecution = 0;
@@ -221,6 +638,7 @@ main(int argc, char* argv[])
         {
             continue;
         }
+        results.coordinations.push_back(r);
         reasons[std::string(CoordinationRecord::OutcomeName(r.outcome)) + "/" +
                 CoordinationRecord::ReasonName(r.reason)]++;
         if (r.outcome == CoordinationRecord::SUCCESSFUL)
@@ -237,11 +655,62 @@ main(int argc, char* argv[])
             ++failedExecution;
         }
     }
+    for (const CoordinationRecord& r : coordination->GetActive())
+    {
+        results.activeAtEnd += r.triggerTime + 1e-9 >= p.warmup;
+    }
+    for (uint32_t gl = 0; gl < road.GetTotalLanes(); ++gl)
+    {
+        OutcomeDatabase::Lane lane;
+        lane.direction = gl / road.GetLanesPerDirection();
+        lane.lane = gl % road.GetLanesPerDirection();
+        lane.vehicleHours = stats.samples[gl] * traffic->GetTimeStep().GetSeconds() / 3600.0;
+        lane.meanSpeed = stats.samples[gl] ? stats.speedSum[gl] / stats.samples[gl] * 3.6 : 0.0;
+        lane.flow = traffic->GetCrossings()[gl] / p.duration * 3600.0;
+        lane.laneChangesOut = stats.changesOut[gl];
+        lane.laneChangesIn = stats.changesIn[gl];
+        results.lanes.push_back(lane);
+    }
+    results.messages = coordination->GetMessageStatistics();
+    results.laneChanges = traffic->GetLaneChangeCount();
+    results.checks = coordination->GetCounters().checks;
+    results.predictions = coordination->GetCounters().predictions;
+    results.triggers = coordination->GetCounters().triggers;
+    results.simulatedEvents = Simulator::GetEventCount();
+    results.wallSeconds = progress.Elapsed();
+    if (db)
+    {
+        try
+        {
+            db->CompleteRun(run, results);
+        }
+        catch (const std::runtime_error& e)
+        {
+            std::cerr << "highway-intent: --db=" << p.db << ": " << e.what() << std::endl;
+            return 1;
+        }
+    }
+
+    // 5. The one-screen summary.
+    std::cout << "highway-intent: scenario " << p.scenario << ", density " << p.density
+              << " veh/km/lane, road " << p.length << " m, RngRun " << run.run << "\n"
+              << "vehicles: " << cars + trucks << " (" << cars << " cars, " << trucks << " trucks)"
+              << (traffic->GetObstacleId() != TrafficState::NONE ? " + obstacle" : "")
+              << ", warm-up " << p.warmup << " s, measured " << p.duration << " s\n"
+              << "direction lane  mean speed [km/h]  flow [veh/h]\n";
+    std::cout << std::fixed << std::setprecision(1);
+    for (const OutcomeDatabase::Lane& lane : results.lanes)
+    {
+        std::cout << std::setw(9) << lane.direction << std::setw(5) << lane.lane << std::setw(19)
+                  << lane.meanSpeed << std::setw(14) << lane.flow << "\n";
+    }
+    std::cout << "lane changes per vehicle-hour: " << results.laneChanges / vehicleHours << "\n";
     const uint32_t total = ok + failedNegotiation + failedExecution;
     const uint32_t failed = failedNegotiation + failedExecution;
     std::cout << "predictor " << coordination->GetPredictorName() << ", benefit " << p.benefit
-              << ", directions " << p.directions << ", dPred " << p.dPred << " m\n"
-              << "coordinations: " << total << " (" << coordination->GetActive().size()
+              << ", directions " << p.directions << ", dPred " << p.dPred << " m, channel "
+              << p.channel << "\n"
+              << "coordinations: " << total << " (" << results.activeAtEnd
               << " still active at the end, not counted)\n"
               << "successful per vehicle-hour: " << ok / vehicleHours << "\n"
               << "unsuccessful per vehicle-hour: " << failed / vehicleHours << " (negotiation "
@@ -264,9 +733,14 @@ main(int argc, char* argv[])
         }
         std::cout << "\n";
     }
-    std::cout << "since the start: trigger checks " << coordination->GetCounters().checks
-              << ", predictions " << coordination->GetCounters().predictions << ", triggers "
-              << coordination->GetCounters().triggers << std::endl;
+    std::cout << "since the start: trigger checks " << results.checks << ", predictions "
+              << results.predictions << ", triggers " << results.triggers << "\n";
+    if (db)
+    {
+        std::cout << "outcomes: " << p.db << " (run " << run.runId << ", wall "
+                  << std::setprecision(1) << results.wallSeconds << " s)\n";
+    }
+    std::cout << std::flush;
     Simulator::Destroy();
     return 0;
 }

@@ -15,6 +15,8 @@
 #include "ns3/log.h"
 #include "ns3/uinteger.h"
 
+#include <sstream>
+
 namespace ns3
 {
 
@@ -176,6 +178,21 @@ CoordinationController::ParsePredictor(const std::string& name, Predictor& predi
         return false;
     }
     return true;
+}
+
+std::string
+CoordinationController::CheckConfiguration() const
+{
+    // CoordinationManager refuses a horizon shorter than the trigger window (same tolerance).
+    if (m_horizon.GetSeconds() + 1e-9 < m_window.GetSeconds())
+    {
+        std::ostringstream os;
+        os << "ns3::CoordinationController::Horizon (" << m_horizon.As(Time::S)
+           << ") must be at least ns3::CoordinationController::TriggerWindow ("
+           << m_window.As(Time::S) << "): allowed range [" << m_window.As(Time::S) << ", +inf)";
+        return os.str();
+    }
+    return "";
 }
 
 void

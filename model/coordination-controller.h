@@ -8,12 +8,14 @@
 #include "coordination-manager.h"
 #include "coordination-record.h"
 #include "highway-traffic.h"
+#include "mscm-statistics.h"
 
 #include "ns3/nstime.h"
 #include "ns3/object.h"
 #include "ns3/traced-callback.h"
 
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace ns3
@@ -61,6 +63,14 @@ class CoordinationController : public Object
     typedef void (*RecordTracedCallback)(const CoordinationRecord& record);
 
     /**
+     * \brief Checks the attribute values together, before Install: combinations that each
+     * checker accepts alone but the coordination logic cannot run with.
+     * \return an empty string if the configuration can run, else what is wrong, naming the
+     * attribute and its allowed range
+     */
+    std::string CheckConfiguration() const;
+
+    /**
      * \brief Attaches to a traffic (call before the simulation starts).
      * \param traffic the traffic
      */
@@ -74,6 +84,12 @@ class CoordinationController : public Object
 
     /// \return the coordinations still active
     const std::vector<CoordinationRecord>& GetActive() const;
+
+    /// \return the MSCM message counters of the run (all zero on the ideal channel)
+    const MscmStatistics& GetMessageStatistics() const
+    {
+        return m_messageStatistics;
+    }
 
     /// \return check counters
     const CoordinationManager::Counters& GetCounters() const;
@@ -104,6 +120,7 @@ class CoordinationController : public Object
     Ptr<HighwayTraffic> m_traffic;                  //!< the traffic
     std::unique_ptr<CoordinationManager> m_manager; //!< the logic
     std::vector<CoordinationRecord> m_records;      //!< ended coordinations
+    MscmStatistics m_messageStatistics;             //!< message counters of the run
 
     Predictor m_predictor;         //!< predictor
     double m_dPred;                //!< window ahead [m]

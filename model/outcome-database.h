@@ -1,0 +1,170 @@
+/*
+ * SPDX-License-Identifier: GPL-2.0-only
+ */
+
+#ifndef INTENT_SHARING_OUTCOME_DATABASE_H
+#define INTENT_SHARING_OUTCOME_DATABASE_H
+
+#include "coordination-record.h"
+#include "mscm-statistics.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+struct sqlite3;
+
+namespace ns3
+{
+
+/**
+ * \ingroup intent-sharing
+ * \brief The outcomes of runs in an SQLite database (runs, coordinations, messages, lanes):
+ * what campaigns merge and reports read.
+ *
+ * A run is written in two transactions so that a database never holds half a run: BeginRun
+ * replaces whatever the database holds under the run's identifier by one `runs` row with
+ * status `running`; CompleteRun writes every other row and sets `complete` in one
+ * transaction, FailRun sets `failed`. A run killed in between stays `running`, which readers
+ * ignore. The run identifier is a hash of the run's canonical parameters, so rerunning the
+ * same configuration, seed and run replaces its rows instead of adding a second copy.
+ * Plain C++ on the sqlite3 C API: the program gathers the values from its ns-3 objects.
+ */
+class OutcomeDatabase
+{
+  public:
+    /// Version of the schema (SQLite's user_version); a database of another version is refused.
+    static constexpr int SCHEMA_VERSION = 1;
+
+    /// What the `runs` table says about a run.
+    struct Run
+    {
+        std::string runId;         //!< hash of the parameters (outputs and console excluded)
+        std::string configId;      //!< the same without RngSeed and RngRun (seeds pooled)
+        std::string scenario;      //!< no-obstacle | obstacle
+        double density = 0.0;      //!< vehicles per km per lane
+        std::string predictor;     //!< baseline | baseline-ca | intent
+        std::string channel;       //!< ideal | wave
+        double dPred = 0.0;        //!< intent window ahead [m]
+        std::string benefit;       //!< own-gain | full-incentive
+        std::string directions;    //!< overtaking | both
+        uint64_t seed = 0;         //!< RngSeed
+        uint64_t run = 0;          //!< RngRun
+        double duration = 0.0;     //!< measured time after the warm-up [s]
+        double warmup = 0.0;       //!< warm-up [s]
+        double length = 0.0;       //!< road length [m]
+        uint32_t vehicles = 0;     //!< vehicles, obstacle excluded
+        double vehicleHours = 0.0; //!< vehicles times the measured duration [h]
+        std::string ns3Version;    //!< e.g. 3.37
+        std::string moduleVersion; //!< intent-sharing version
+        std::string parameters;    //!< every attribute and option, as JSON
+        std::string startedAt;     //!< UTC, ISO 8601
+        std::string commandLine;   //!< the program's arguments, for the record
+    };
+
+    /// One row of the `lanes` table: traffic figures of one lane after the warm-up.
+    struct Lane
+    {
+        uint32_t direction = 0;      //!< direction of travel
+        uint32_t lane = 0;           //!< lane within the direction (0 is the rightmost)
+        double vehicleHours = 0.0;   //!< time vehicles spent in the lane [h]
+        double meanSpeed = 0.0;      //!< space-mean speed [km/h]
+        double flow = 0.0;           //!< vehicles crossing the seam per hour [veh/h]
+        uint64_t laneChangesOut = 0; //!< lane changes leaving the lane
+        uint64_t laneChangesIn = 0;  //!< lane changes entering the lane
+    };
+
+    /// Everything CompleteRun writes besides the run's identity.
+    struct Results
+    {
+        /// Coordinations triggered after the warm-up that ended before the end of the run.
+        std::vector<CoordinationRecord> coordinations;
+        uint32_t activeAtEnd = 0;     //!< coordinations triggered after the warm-up, still active
+        MscmStatistics messages;      //!< message counters
+        std::vector<Lane> lanes;      //!< per-lane traffic
+        uint64_t laneChanges = 0;     //!< lane changes after the warm-up
+        uint64_t checks = 0;          //!< trigger checks (whole run)
+        uint64_t predictions = 0;     //!< predictions (whole run)
+        uint64_t triggers = 0;        //!< triggers (whole run)
+        double wallSeconds = 0.0;     //!< wall-clock time of the run [s]
+        uint64_t simulatedEvents = 0; //!< ns-3 events executed
+    };
+
+    /**
+     * \brief Checks, without changing anything there, that a database can be written at
+     * \p path: an existing file must be a database of this schema (or empty) that can be
+     * opened for writing, a new one must go into an existing writable directory.
+     * \param path the database file
+     * \return an empty string if it can, else why not (without the path)
+     */
+    static std::string CheckPath(const std::string& path);
+
+    /**
+     * \brief Opens (or creates) the database and its tables.
+     * \param path the database file
+     * \throw std::runtime_error if it cannot be opened or has another schema version
+     */
+    explicit OutcomeDatabase(const std::string& path);
+    ~OutcomeDatabase();
+
+    OutcomeDatabase(const OutcomeDatabase&) = delete;
+    OutcomeDatabase& operator=(const OutcomeDatabase&) = delete;
+
+    /**
+     * \brief Replaces every row of run.runId by one `runs` row with status `running`.
+     * \param run the run
+     * \throw std::runtime_error on an SQLite error (nothing written then)
+     */
+    void BeginRun(const Run& run);
+
+    /**
+     * \brief Writes the run's coordinations, messages and lanes, its figures and status
+     * `complete`, in one transaction.
+     * \param run the run (as given to BeginRun)
+     * \param results its results
+     * \throw std::runtime_error on an SQLite error (the run stays `running` then)
+     */
+    void CompleteRun(const Run& run, const Results& results);
+
+    /**
+     * \brief Sets status `failed` and the error message of a begun run.
+     * \param runId the run
+     * \param error what went wrong
+     * \param wallSeconds wall-clock time until the failure [s]
+     */
+    void FailRun(const std::string& runId, const std::string& error, double wallSeconds);
+
+    /// \return the database file
+    const std::string& GetPath() const
+    {
+        return m_path;
+    }
+
+    /**
+     * \param text any text
+     * \return its 64-bit FNV-1a hash as 16 lower-case hexadecimal digits (run identifiers)
+     */
+    static std::string Hash(const std::string& text);
+
+    /**
+     * \param outcome a coordination outcome
+     * \return its name in the `coordinations` table: success, negotiation_failed,
+     * execution_failed (or the record's own name for a coordination still active)
+     */
+    static const char* OutcomeColumn(CoordinationRecord::Outcome outcome);
+
+  private:
+    class Statement;
+
+    /// \brief Runs SQL without results. \param sql the statements
+    void Exec(const std::string& sql);
+    /// \brief Deletes every row of a run in every table. \param runId the run
+    void DeleteRun(const std::string& runId);
+
+    sqlite3* m_db = nullptr; //!< the connection
+    std::string m_path;      //!< the file
+};
+
+} // namespace ns3
+
+#endif /* INTENT_SHARING_OUTCOME_DATABASE_H */

@@ -1,0 +1,310 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-only
+"""Tests of the campaign, merge and report scripts on small hand-made databases (no simulator).
+Run by the root ./test.py; alone: python3 -m unittest discover -s scenarios -p 'test_*.py' -v
+"""
+
+import csv
+import io
+import json
+import os
+import sqlite3
+import stat
+import subprocess
+import sys
+import tempfile
+import textwrap
+import unittest
+from contextlib import redirect_stderr, redirect_stdout
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import campaign  # noqa: E402
+import outcomes  # noqa: E402
+import report  # noqa: E402
+
+# The tables as highway-intent creates them, reduced to the columns these scripts read (the
+# full schema is in the manual and in model/outcome-database.cc).
+SCHEMA = """
+CREATE TABLE runs (run_id TEXT PRIMARY KEY, config_id TEXT, scenario TEXT, density REAL,
+    predictor TEXT, seed INTEGER, run INTEGER, vehicle_hours REAL, module_version TEXT,
+    parameters TEXT, started_at TEXT, status TEXT);
+CREATE TABLE coordinations (run_id TEXT, coordination_id INTEGER, outcome TEXT, reason TEXT,
+    intended_lc_time_s REAL, actual_lc_time_s REAL, PRIMARY KEY (run_id, coordination_id));
+CREATE TABLE messages (run_id TEXT, type TEXT, sent INTEGER);
+CREATE TABLE message_ignored (run_id TEXT, reason TEXT, count INTEGER);
+CREATE TABLE intent_delivery (run_id TEXT, bin INTEGER, in_range INTEGER, delivered INTEGER);
+CREATE TABLE lanes (run_id TEXT, direction INTEGER, lane INTEGER, mean_speed_kmh REAL);
+PRAGMA user_version = 1;
+"""
+
+
+def make_db(path, runs):
+    """runs: list of dicts with run_id, config, scenario, density, predictor, run, vh, status,
+    success (list of intended - actual offsets), negotiation, execution (counts)."""
+    con = sqlite3.connect(path)
+    con.executescript(SCHEMA)
+    with con:
+        for r in runs:
+            params = {"options": {"scenario": r["scenario"], "density": "%g" % r["density"],
+                                  "predictor": r["predictor"]},
+                      "global": {"RngRun": str(r["run"])}}
+            params["options"].update(r.get("options", {}))
+            con.execute("INSERT INTO runs VALUES (?, ?, ?, ?, ?, 1, ?, ?, '0.1', ?, ?, ?)",
+                        (r["run_id"], r["config"], r["scenario"], r["density"], r["predictor"],
+                         r["run"], r["vh"], json.dumps(params), r.get("started", "t0"),
+                         r["status"]))
+            k = 0
+            for off in r["success"]:
+                con.execute("INSERT INTO coordinations VALUES (?, ?, 'success', 'lane-changed', "
+                            "?, ?)", (r["run_id"], k, 100.0 + off, 100.0))
+                k += 1
+            for outcome, n in (("negotiation_failed", r["negotiation"]),
+                               ("execution_failed", r["execution"])):
+                for _ in range(n):
+                    con.execute("INSERT INTO coordinations VALUES (?, ?, ?, 'timeout', 100, "
+                                "NULL)", (r["run_id"], k, outcome))
+                    k += 1
+            con.execute("INSERT INTO messages VALUES (?, 'all', 0)", (r["run_id"],))
+    con.close()
+
+
+def study_runs():
+    """Config A (no-obstacle, 15, baseline): 3 complete runs of 10, 10, 20 vehicle-hours with
+    40/50/70 successful, 0/2/0 negotiation and 30/20/50 execution failures, plus a running
+    and a failed run that must not count. Config B (no-obstacle, 15, intent): 2 runs of 10
+    vehicle-hours, 44 and 46 successful, 6 and 8 execution failures. Config C (obstacle, 25,
+    intent): one run."""
+    a = dict(config="A", scenario="no-obstacle", density=15.0, predictor="baseline")
+    b = dict(config="B", scenario="no-obstacle", density=15.0, predictor="intent")
+    c = dict(config="C", scenario="obstacle", density=25.0, predictor="intent")
+    # Offsets of config A: 0.0 x 100, 0.5 x 40, 1.0 x 20 over its 160 successes.
+    offsets_a = [0.0] * 100 + [0.5] * 40 + [1.0] * 20
+    return [
+        dict(a, run_id="a1", run=1, vh=10.0, status="complete", success=offsets_a[:40],
+             negotiation=0, execution=30),
+        dict(a, run_id="a2", run=2, vh=10.0, status="complete", success=offsets_a[40:90],
+             negotiation=2, execution=20),
+        dict(a, run_id="a3", run=3, vh=20.0, status="complete", success=offsets_a[90:],
+             negotiation=0, execution=50),
+        dict(a, run_id="a4", run=4, vh=10.0, status="running", success=[0.0] * 99,
+             negotiation=0, execution=0),
+        dict(a, run_id="a5", run=5, vh=10.0, status="failed", success=[],
+             negotiation=0, execution=99),
+        dict(b, run_id="b1", run=1, vh=10.0, status="complete", success=[0.0] * 44,
+             negotiation=0, execution=6),
+        dict(b, run_id="b2", run=2, vh=10.0, status="complete", success=[0.0] * 46,
+             negotiation=0, execution=8),
+        dict(c, run_id="c1", run=1, vh=5.0, status="complete", success=[0.0] * 10,
+             negotiation=1, execution=4),
+    ]
+
+
+class ReportNumbers(unittest.TestCase):
+    """The study table's numbers, computed by hand from study_runs()."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.db = os.path.join(cls.tmp.name, "outcomes.db")
+        make_db(cls.db, study_runs())
+        cls.rows, cls.text, cls.files = report.report(cls.db, os.path.join(cls.tmp.name, "r"),
+                                                      plots=False)
+        cls.by = {r["config_id"]: r for r in cls.rows}
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def test_pooled_rates(self):
+        a = self.by["A"]
+        self.assertEqual(a["runs"], 3)  # running and failed runs ignored
+        self.assertEqual(a["coordinations"], 262)
+        self.assertAlmostEqual(a["vehicle_hours"], 40.0)
+        self.assertAlmostEqual(a["successful_per_veh_h"], 160 / 40)
+        self.assertAlmostEqual(a["unsuccessful_per_veh_h"], 102 / 40)
+        self.assertAlmostEqual(a["negotiation_failed_per_veh_h"], 2 / 40)
+        self.assertAlmostEqual(a["execution_failed_per_veh_h"], 100 / 40)
+
+    def test_percentages_pooled_from_counts(self):
+        a = self.by["A"]
+        # 160 of 262, not the mean of 40/70, 50/72 and 70/120 (59.3 %).
+        self.assertAlmostEqual(a["percent_successful"], 100 * 160 / 262)
+        self.assertAlmostEqual(a["percent_unsuccessful"], 100 * 102 / 262)
+
+    def test_confidence_intervals(self):
+        a = self.by["A"]
+        # R = 4, residuals 0, +10, -10: s^2 = 100, SE = sqrt(100 / 3) / (40 / 3) = 0.4330,
+        # t(0.975, 2) = 4.303.
+        self.assertAlmostEqual(a["successful_per_veh_h_ci"], 4.303 * 0.43301270, places=4)
+        b = self.by["B"]
+        # Equal vehicle-hours: the t interval of the per-run rates 4.4 and 4.6.
+        self.assertAlmostEqual(b["successful_per_veh_h"], 4.5)
+        self.assertAlmostEqual(b["successful_per_veh_h_ci"], 12.706 * 0.1, places=6)
+        self.assertAlmostEqual(b["unsuccessful_per_veh_h"], 0.7)
+        self.assertAlmostEqual(b["unsuccessful_per_veh_h_ci"], 12.706 * 0.1, places=6)
+        self.assertIsNone(self.by["C"]["successful_per_veh_h_ci"], "one run: no interval")
+
+    def test_offsets_and_published(self):
+        a = self.by["A"]
+        self.assertEqual((a["offset_p10"], a["offset_p50"], a["offset_p90"]), (0.0, 0.0, 1.0))
+        self.assertEqual(a["published_percent_successful"], 57.3)
+        self.assertEqual(self.by["B"]["published_successful_per_veh_h"], 4.4)
+        self.assertNotIn("published_percent_successful", self.by["C"], "obstacle: none")
+
+    def test_markdown_and_csv(self):
+        self.assertIn("| 15 | baseline | - | 3 | 262 | 4.0 ± 1.9 | 2.5 ± ", self.text)
+        self.assertIn("| 61.1 ± 14.9 | 38.9 ± 14.9 |", self.text)
+        self.assertIn("57.3 |", self.text)
+        self.assertIn("### obstacle", self.text)
+        self.assertIn("2 runs not complete ignored", self.text)
+        with open(self.files[1]) as f:
+            rows = {r["config_id"]: r for r in csv.DictReader(f)}
+        self.assertAlmostEqual(float(rows["A"]["percent_successful"]), 100 * 160 / 262)
+        self.assertEqual(rows["C"]["successful_per_veh_h_ci"], "")
+
+    def test_t_quantiles(self):
+        self.assertAlmostEqual(report.t975(4), 2.776)
+        self.assertTrue(2.021 > report.t975(50) > 2.000)
+        self.assertAlmostEqual(report.t975(10 ** 9), 1.960, places=3)
+
+
+class ReportVariants(unittest.TestCase):
+    def test_extra_axis_is_named(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            db = os.path.join(tmp, "o.db")
+            base = dict(scenario="no-obstacle", density=15.0, predictor="intent", run=1, vh=1.0,
+                        status="complete", success=[0.0], negotiation=0, execution=0)
+            make_db(db, [dict(base, run_id="x", config="X", options={"dPred": "400"}),
+                         dict(base, run_id="y", config="Y", options={"dPred": "600"})])
+            rows, text, _ = report.report(db, tmp, plots=False)
+            self.assertEqual(sorted(r["variant"] for r in rows), ["dPred=400", "dPred=600"])
+            self.assertNotIn("published_percent_successful", rows[0], "not the study's setting")
+
+    @unittest.skipUnless(report.have_matplotlib() or os.path.exists("/usr/bin/python3"),
+                         "no python3 with matplotlib")
+    def test_plots_written(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            db = os.path.join(tmp, "o.db")
+            make_db(db, study_runs())
+            # As a user runs it (the script finds Debian's matplotlib itself).
+            proc = subprocess.run([sys.executable, os.path.join(HERE, "report.py"), db, "--out",
+                                   tmp], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                                  universal_newlines=True)
+            if "need matplotlib" in proc.stderr:
+                self.skipTest("python3-matplotlib not installed")
+            self.assertEqual(proc.returncode, 0, proc.stderr)
+            self.assertIn("| 15 | baseline |", proc.stdout)
+            for scenario in ("no-obstacle", "obstacle"):
+                for ext in ("png", "pdf"):
+                    path = os.path.join(tmp, "lane-change-offset-%s.%s" % (scenario, ext))
+                    self.assertGreater(os.path.getsize(path), 1000, path)
+
+
+class Merge(unittest.TestCase):
+    def test_merge_replaces_and_keeps_complete(self):
+        runs = study_runs()
+        with tempfile.TemporaryDirectory() as tmp:
+            one, two, out = (os.path.join(tmp, n) for n in ("1.db", "2.db", "out.db"))
+            make_db(one, [r for r in runs if r["config"] == "A"])
+            # The same run a1 again, not complete: must not replace the complete one; b1 new.
+            rerun = dict(runs[0], status="running", started="t1", success=[])
+            make_db(two, [rerun] + [r for r in runs if r["run_id"] == "b1"])
+            copied, skipped = outcomes.merge(out, [one, two])
+            self.assertEqual((copied, skipped), (6, 1))
+            copied, skipped = outcomes.merge(out, [one])  # again: replaced, not duplicated
+            self.assertEqual((copied, skipped), (5, 0))
+            s = outcomes.summary(out)
+            self.assertEqual(s["runs"], {"running": 1, "complete": 4, "failed": 1})
+            con = sqlite3.connect(out)
+            n = con.execute("SELECT count(*) FROM coordinations WHERE run_id = 'a1'").fetchone()
+            con.close()
+            self.assertEqual(n[0], 70)
+
+    def test_refuses_foreign_database(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            other = os.path.join(tmp, "other.db")
+            con = sqlite3.connect(other)
+            con.execute("CREATE TABLE t (x)")
+            con.close()
+            with open(other, "rb") as f:
+                before = f.read()
+            with self.assertRaises(outcomes.OutcomeError):
+                outcomes.merge(other, [other])
+            with open(other, "rb") as f:
+                self.assertEqual(f.read(), before)
+
+
+FAKE_PROGRAM = textwrap.dedent("""\
+    #!/usr/bin/env python3
+    # Stands in for highway-intent: writes one complete run, or fails for RngRun=FAIL_RUN
+    # while the marker file exists.
+    import json, os, sqlite3, sys
+    sys.path.insert(0, {here!r})
+    import test_scenarios
+    opts = dict(a[2:].split("=", 1) for a in sys.argv[1:])
+    if os.path.exists({marker!r}) and opts["RngRun"] == "2":
+        sys.exit(1)
+    run = dict(run_id="r" + "-".join(sorted(opts.values())), config=opts["predictor"],
+               scenario=opts["scenario"], density=float(opts["density"]),
+               predictor=opts["predictor"], run=int(opts["RngRun"]), vh=1.0,
+               status="complete", success=[0.0], negotiation=0, execution=1,
+               options={{k: v for k, v in opts.items() if k not in ("scenario", "density",
+                                                                   "predictor", "RngRun")}})
+    test_scenarios.make_db(opts["db"], [run])
+""")
+
+
+class LocalCampaign(unittest.TestCase):
+    def test_grid(self):
+        runs = campaign.expand(campaign.DEFAULT_GRID)
+        self.assertEqual(len(runs), 2 * 2 * 2 * 5)
+        self.assertEqual(len({n for n, _ in runs}), len(runs))
+        name, args = runs[0]
+        self.assertTrue(name.startswith("no-obstacle_d15_baseline_r1_"))
+        self.assertIn("--db=outcomes.db", args)
+        grid = dict(campaign.DEFAULT_GRID, axes=["dPred=400,600"], set=["duration=5"])
+        runs = campaign.expand(grid)
+        self.assertEqual(len(runs), 80)
+        self.assertIn("--duration=5", runs[0][1])
+        self.assertIn("--dPred=400", runs[0][1])
+        with self.assertRaises(campaign.CampaignError):
+            campaign.expand(dict(grid, set=["dPred=500"]))
+
+    def test_resume_status_merge(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            marker = os.path.join(tmp, "fail-run-2")
+            open(marker, "w").close()
+            program = os.path.join(tmp, "fake-highway-intent")
+            with open(program, "w") as f:
+                f.write(FAKE_PROGRAM.format(here=HERE, marker=marker))
+            os.chmod(program, os.stat(program).st_mode | stat.S_IEXEC)
+            d = os.path.join(tmp, "c")
+            argv = ["run", d, "--binary", program, "--scenarios", "no-obstacle",
+                    "--densities", "15", "--predictors", "baseline", "intent", "--runs", "1",
+                    "2", "--jobs", "2"]
+            err = io.StringIO()
+            with redirect_stderr(err):
+                rc = campaign.main(argv)
+            self.assertEqual(rc, 1, "two runs fail")
+            self.assertIn("[4/4]", err.getvalue())
+            out = io.StringIO()
+            with redirect_stdout(out):
+                self.assertEqual(campaign.main(["status", d]), 3)
+            self.assertIn("4 runs: 2 complete, 0 running, 0 interrupted, 2 failed, 0 missing",
+                          out.getvalue())
+            os.remove(marker)
+            err = io.StringIO()
+            with redirect_stderr(err):
+                rc = campaign.main(["run", d])  # resumes: only the two failed runs again
+            self.assertEqual(rc, 0)
+            self.assertIn("4 runs, 2 complete, 2 to run", err.getvalue())
+            self.assertEqual(outcomes.summary(os.path.join(d, "outcomes.db"))["runs"]["complete"],
+                             4)
+            with redirect_stderr(io.StringIO()):
+                self.assertEqual(campaign.main(["run", d, "--densities", "25"]), 2,
+                                 "another grid in the same directory is refused")
+
+
+if __name__ == "__main__":
+    unittest.main()

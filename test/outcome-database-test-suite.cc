@@ -1,0 +1,553 @@
+/*
+ * SPDX-License-Identifier: GPL-2.0-only
+ */
+
+#include "ns3/coordination-controller.h"
+#include "ns3/double.h"
+#include "ns3/nstime.h"
+#include "ns3/outcome-database.h"
+#include "ns3/rng-seed-manager.h"
+#include "ns3/run-parameters.h"
+#include "ns3/test.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <set>
+#include <sqlite3.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+using namespace ns3;
+
+namespace
+{
+
+/// Read access to a database file for the assertions (its own connection).
+class Reader
+{
+  public:
+    explicit Reader(const std::string& path)
+    {
+        sqlite3_open_v2(path.c_str(), &m_db, SQLITE_OPEN_READONLY, nullptr);
+    }
+
+    ~Reader()
+    {
+        sqlite3_close(m_db);
+    }
+
+    /// \return the first column of the first row as text ("<null>", "<none>" if no row,
+    /// "<error: ...>" on an error)
+    std::string Text(const std::string& sql) const
+    {
+        sqlite3_stmt* st = nullptr;
+        if (sqlite3_prepare_v2(m_db, sql.c_str(), -1, &st, nullptr) != SQLITE_OK)
+        {
+            return std::string("<error: ") + sqlite3_errmsg(m_db) + ">";
+        }
+        std::string out = "<none>";
+        if (sqlite3_step(st) == SQLITE_ROW)
+        {
+            const unsigned char* t = sqlite3_column_text(st, 0);
+            out = t ? reinterpret_cast<const char*>(t) : "<null>";
+        }
+        sqlite3_finalize(st);
+        return out;
+    }
+
+    /// \return the first column of the first row as a number (NaN if none)
+    double Number(const std::string& sql) const
+    {
+        const std::string t = Text(sql);
+        return t.empty() || t[0] == '<' ? NAN : std::stod(t);
+    }
+
+    /// \return the column names of a table
+    std::set<std::string> Columns(const std::string& table) const
+    {
+        std::set<std::string> out;
+        sqlite3_stmt* st = nullptr;
+        if (sqlite3_prepare_v2(m_db,
+                               ("PRAGMA table_info(" + table + ")").c_str(),
+                               -1,
+                               &st,
+                               nullptr) != SQLITE_OK)
+        {
+            return out;
+        }
+        while (sqlite3_step(st) == SQLITE_ROW)
+        {
+            out.insert(reinterpret_cast<const char*>(sqlite3_column_text(st, 1)));
+        }
+        sqlite3_finalize(st);
+        return out;
+    }
+
+  private:
+    sqlite3* m_db = nullptr; //!< connection
+};
+
+/// \return the bytes of a file ("" if it does not exist)
+std::string
+Contents(const std::string& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+/// A run of the study's shape.
+OutcomeDatabase::Run
+MakeRun(const std::string& id, uint64_t rngRun)
+{
+    OutcomeDatabase::Run r;
+    r.runId = id;
+    r.configId = "c0nf";
+    r.scenario = "obstacle";
+    r.density = 15.0;
+    r.predictor = "intent";
+    r.channel = "ideal";
+    r.dPred = 500.0;
+    r.benefit = "own-gain";
+    r.directions = "overtaking";
+    r.seed = 1;
+    r.run = rngRun;
+    r.duration = 600.0;
+    r.warmup = 120.0;
+    r.length = 5000.0;
+    r.vehicles = 450;
+    r.vehicleHours = 75.0;
+    r.ns3Version = "3.37";
+    r.moduleVersion = "0.1";
+    r.parameters = "{}";
+    r.startedAt = "2026-01-01T00:00:00.000000Z";
+    r.commandLine = "highway-intent";
+    return r;
+}
+
+/// Results with three coordinations (one of each outcome), messages and one lane.
+OutcomeDatabase::Results
+MakeResults()
+{
+    OutcomeDatabase::Results res;
+    CoordinationRecord ok;
+    ok.id = 7;
+    ok.hv = 12;
+    ok.rv = 40;
+    ok.direction = 1;
+    ok.fromLane = 0;
+    ok.targetLane = 1;
+    ok.triggerTime = 130.1;
+    ok.triggerPosition = 2480.5;
+    ok.intendedTime = 132.0;
+    ok.completionTime = 132.0;
+    ok.timeoutTime = 135.0;
+    ok.actualTime = 132.4;
+    ok.endTime = 132.4;
+    ok.outcome = CoordinationRecord::SUCCESSFUL;
+    ok.reason = CoordinationRecord::LANE_CHANGED;
+    ok.requests = 1;
+    ok.responses = 1;
+    ok.confirmations = 3;
+    CoordinationRecord neg = ok;
+    neg.id = 8;
+    neg.actualTime = NAN;
+    neg.outcome = CoordinationRecord::UNSUCCESSFUL_NEGOTIATION;
+    neg.reason = CoordinationRecord::RV_BUSY;
+    CoordinationRecord exec = ok;
+    exec.id = 9;
+    exec.actualTime = NAN;
+    exec.outcome = CoordinationRecord::UNSUCCESSFUL_EXECUTION;
+    exec.reason = CoordinationRecord::TIMEOUT;
+    res.coordinations = {ok, neg, exec};
+    res.activeAtEnd = 2;
+    res.messages.types[MscmMessage::REQUEST].sent = 5;
+    res.messages.types[MscmMessage::REQUEST].bytesSent = 400;
+    res.messages.types[MscmMessage::INTENT].sent = 100;
+    res.messages.types[MscmMessage::INTENT].received = 900;
+    res.messages.malformed = 3;
+    res.messages.ignored[MscmStatistics::STALE] = 4;
+    res.messages.intentsInRange = {10, 20};
+    res.messages.intentsDelivered = {9, 15};
+    OutcomeDatabase::Lane lane;
+    lane.direction = 1;
+    lane.lane = 2;
+    lane.vehicleHours = 20.0;
+    lane.meanSpeed = 110.0;
+    lane.flow = 1500.0;
+    lane.laneChangesOut = 30;
+    lane.laneChangesIn = 25;
+    res.lanes = {lane};
+    res.laneChanges = 150;
+    res.checks = 1000;
+    res.predictions = 100;
+    res.triggers = 5;
+    res.wallSeconds = 12.5;
+    return res;
+}
+
+/**
+ * \ingroup intent-sharing-tests
+ * \brief The schema: tables and columns the reports rely on, version, and a complete run's
+ * rows with their values.
+ */
+class OutcomeDatabaseSchemaTestCase : public TestCase
+{
+  public:
+    OutcomeDatabaseSchemaTestCase()
+        : TestCase("schema, and a complete run's rows")
+    {
+    }
+
+  private:
+    void DoRun() override
+    {
+        const std::string path = CreateTempDirFilename("schema.db");
+        {
+            OutcomeDatabase db(path);
+            db.BeginRun(MakeRun("r1", 1));
+            db.CompleteRun(MakeRun("r1", 1), MakeResults());
+        }
+        Reader r(path);
+        NS_TEST_ASSERT_MSG_EQ(r.Text("PRAGMA user_version"), "1", "schema version");
+        const std::map<std::string, std::vector<std::string>> required = {
+            {"runs",
+             {"run_id",
+              "scenario",
+              "density",
+              "predictor",
+              "channel",
+              "d_pred",
+              "seed",
+              "run",
+              "duration_s",
+              "warmup_s",
+              "vehicles",
+              "vehicle_hours",
+              "ns3_version",
+              "module_version",
+              "parameters",
+              "started_at",
+              "wall_s",
+              "status",
+              "config_id"}},
+            {"coordinations",
+             {"run_id",
+              "coordination_id",
+              "hv",
+              "rv",
+              "direction",
+              "target_lane",
+              "trigger_time_s",
+              "trigger_x_m",
+              "intended_lc_time_s",
+              "actual_lc_time_s",
+              "outcome",
+              "reason",
+              "requests_sent",
+              "confirmations_sent"}},
+            {"messages", {"run_id", "type", "sent", "received", "bytes_sent", "malformed"}},
+            {"lanes",
+             {"run_id",
+              "direction",
+              "lane",
+              "mean_speed_kmh",
+              "flow_veh_h",
+              "lane_changes_per_veh_h"}},
+        };
+        for (const auto& [table, columns] : required)
+        {
+            std::set<std::string> have = r.Columns(table);
+            for (const std::string& c : columns)
+            {
+                NS_TEST_EXPECT_MSG_EQ(have.count(c), 1, table << "." << c << " missing");
+            }
+        }
+        NS_TEST_ASSERT_MSG_EQ(r.Text("SELECT status FROM runs WHERE run_id = 'r1'"),
+                              "complete",
+                              "status");
+        NS_TEST_EXPECT_MSG_EQ(r.Number("SELECT count(*) FROM coordinations"), 3, "rows");
+        NS_TEST_EXPECT_MSG_EQ(
+            r.Text("SELECT group_concat(outcome || '/' || reason, ' ') FROM (SELECT * FROM "
+                   "coordinations ORDER BY coordination_id)"),
+            "success/lane-changed negotiation_failed/rv-busy execution_failed/timeout",
+            "outcomes and reasons");
+        NS_TEST_EXPECT_MSG_EQ_TOL(
+            r.Number("SELECT intended_lc_time_s - actual_lc_time_s FROM coordinations WHERE "
+                     "coordination_id = 7"),
+            -0.4,
+            1e-9,
+            "intended minus actual");
+        NS_TEST_EXPECT_MSG_EQ(
+            r.Text("SELECT actual_lc_time_s FROM coordinations WHERE coordination_id = 9"),
+            "<null>",
+            "no lane change: NULL");
+        NS_TEST_EXPECT_MSG_EQ(r.Number("SELECT trigger_x_m FROM coordinations WHERE "
+                                       "coordination_id = 7"),
+                              2480.5,
+                              "trigger position");
+        NS_TEST_EXPECT_MSG_EQ(r.Number("SELECT count(*) FROM messages"),
+                              MscmMessage::TYPE_COUNT + 1,
+                              "one row per type and 'all'");
+        NS_TEST_EXPECT_MSG_EQ(
+            r.Text("SELECT sent || ' ' || received || ' ' || bytes_sent || ' ' || malformed "
+                   "FROM messages WHERE type = 'all'"),
+            "105 900 400 3",
+            "totals");
+        NS_TEST_EXPECT_MSG_EQ(r.Text("SELECT sent FROM messages WHERE type = 'request'"),
+                              "5",
+                              "requests");
+        NS_TEST_EXPECT_MSG_EQ(r.Text("SELECT count FROM message_ignored WHERE reason = 'stale'"),
+                              "4",
+                              "ignored");
+        NS_TEST_EXPECT_MSG_EQ(
+            r.Text("SELECT from_m || '-' || to_m || ':' || delivered || '/' || in_range FROM "
+                   "intent_delivery WHERE bin = 1"),
+            "100.0-200.0:15/20",
+            "delivery bin");
+        NS_TEST_EXPECT_MSG_EQ_TOL(r.Number("SELECT lane_changes_per_veh_h FROM lanes"),
+                                  1.5,
+                                  1e-12,
+                                  "30 changes out of the lane in 20 vehicle-hours");
+        NS_TEST_EXPECT_MSG_EQ_TOL(r.Number("SELECT lane_changes_per_veh_h FROM runs"),
+                                  2.0,
+                                  1e-12,
+                                  "150 lane changes in 75 vehicle-hours");
+        NS_TEST_EXPECT_MSG_EQ(
+            r.Text("SELECT coordinations_active_at_end || ' ' || trigger_checks || ' ' || wall_s "
+                   "FROM runs"),
+            "2 1000 12.5",
+            "run figures");
+    }
+};
+
+/**
+ * \ingroup intent-sharing-tests
+ * \brief Statuses: a begun run stays `running` until completed, even across connections;
+ * rerunning replaces its rows; FailRun sets `failed`.
+ */
+class OutcomeDatabaseStatusTestCase : public TestCase
+{
+  public:
+    OutcomeDatabaseStatusTestCase()
+        : TestCase("running until complete, rerun replaces, failed")
+    {
+    }
+
+  private:
+    void DoRun() override
+    {
+        const std::string path = CreateTempDirFilename("status.db");
+        {
+            OutcomeDatabase db(path);
+            db.BeginRun(MakeRun("r1", 1));
+            db.CompleteRun(MakeRun("r1", 1), MakeResults());
+            db.BeginRun(MakeRun("r2", 2));
+            // r2 is never completed (a killed run): the connection closes here.
+        }
+        {
+            Reader r(path);
+            NS_TEST_EXPECT_MSG_EQ(r.Text("SELECT status FROM runs WHERE run_id = 'r2'"),
+                                  "running",
+                                  "a run never completed stays running");
+            NS_TEST_EXPECT_MSG_EQ(r.Number("SELECT count(*) FROM coordinations WHERE run_id = "
+                                           "'r2'"),
+                                  0,
+                                  "and has no rows besides its runs row");
+        }
+        {
+            // The same run again: its rows are replaced, not duplicated; other runs stay.
+            OutcomeDatabase db(path);
+            OutcomeDatabase::Run again = MakeRun("r1", 1);
+            again.startedAt = "2026-01-02T00:00:00.000000Z";
+            db.BeginRun(again);
+            Reader mid(path);
+            NS_TEST_EXPECT_MSG_EQ(mid.Number("SELECT count(*) FROM coordinations WHERE run_id "
+                                             "= 'r1'"),
+                                  0,
+                                  "a rerun starts from no rows");
+            NS_TEST_EXPECT_MSG_EQ(mid.Text("SELECT status FROM runs WHERE run_id = 'r1'"),
+                                  "running",
+                                  "a rerun is running");
+            db.CompleteRun(again, MakeResults());
+            db.FailRun("r2", "simulated failure", 3.0);
+        }
+        Reader r(path);
+        NS_TEST_EXPECT_MSG_EQ(r.Number("SELECT count(*) FROM runs"), 2, "two runs");
+        NS_TEST_EXPECT_MSG_EQ(r.Number("SELECT count(*) FROM coordinations WHERE run_id = 'r1'"),
+                              3,
+                              "replaced, not duplicated");
+        NS_TEST_EXPECT_MSG_EQ(r.Number("SELECT count(*) FROM messages WHERE run_id = 'r1'"),
+                              MscmMessage::TYPE_COUNT + 1,
+                              "messages replaced");
+        NS_TEST_EXPECT_MSG_EQ(r.Text("SELECT started_at FROM runs WHERE run_id = 'r1'"),
+                              "2026-01-02T00:00:00.000000Z",
+                              "the rerun's row");
+        NS_TEST_EXPECT_MSG_EQ(r.Text("SELECT status || ': ' || error FROM runs WHERE run_id = "
+                                     "'r2'"),
+                              "failed: simulated failure",
+                              "failed run");
+    }
+};
+
+/**
+ * \ingroup intent-sharing-tests
+ * \brief CheckPath refuses what cannot be written or is not an outcome database, without
+ * changing the file; it accepts a new path and an existing outcome database.
+ */
+class OutcomeDatabasePathTestCase : public TestCase
+{
+  public:
+    OutcomeDatabasePathTestCase()
+        : TestCase("paths refused up front, files left unchanged")
+    {
+    }
+
+  private:
+    void DoRun() override
+    {
+        NS_TEST_EXPECT_MSG_NE(OutcomeDatabase::CheckPath("/nonexistent-dir/x.db"),
+                              "",
+                              "missing directory");
+        NS_TEST_EXPECT_MSG_NE(OutcomeDatabase::CheckPath("/proc/intent-sharing.db"),
+                              "",
+                              "directory where no file can be created");
+        const std::string dir = CreateTempDirFilename("");
+        NS_TEST_EXPECT_MSG_NE(OutcomeDatabase::CheckPath(dir), "", "a directory");
+
+        const std::string fresh = CreateTempDirFilename("fresh.db");
+        NS_TEST_EXPECT_MSG_EQ(OutcomeDatabase::CheckPath(fresh), "", "a new file");
+        struct stat sb;
+        NS_TEST_EXPECT_MSG_NE(stat(fresh.c_str(), &sb), 0, "CheckPath creates nothing");
+
+        const std::string text = CreateTempDirFilename("notes.db");
+        {
+            std::ofstream out(text);
+            out << "not a database, but somebody's notes\n";
+        }
+        const std::string before = Contents(text);
+        NS_TEST_EXPECT_MSG_NE(OutcomeDatabase::CheckPath(text), "", "a text file");
+        NS_TEST_EXPECT_MSG_EQ((Contents(text) == before), true, "text file unchanged");
+
+        const std::string other = CreateTempDirFilename("other.db");
+        {
+            sqlite3* db = nullptr;
+            sqlite3_open(other.c_str(), &db);
+            sqlite3_exec(db,
+                         "CREATE TABLE t (x); PRAGMA user_version = 7",
+                         nullptr,
+                         nullptr,
+                         nullptr);
+            sqlite3_close(db);
+        }
+        const std::string otherBefore = Contents(other);
+        NS_TEST_EXPECT_MSG_NE(OutcomeDatabase::CheckPath(other), "", "another database");
+        bool threw = false;
+        try
+        {
+            OutcomeDatabase db(other);
+        }
+        catch (const std::runtime_error&)
+        {
+            threw = true;
+        }
+        NS_TEST_EXPECT_MSG_EQ(threw, true, "opening another database throws");
+        NS_TEST_EXPECT_MSG_EQ((Contents(other) == otherBefore), true, "other database unchanged");
+
+        const std::string ours = CreateTempDirFilename("ours.db");
+        {
+            OutcomeDatabase db(ours);
+            db.BeginRun(MakeRun("r1", 1));
+        }
+        NS_TEST_EXPECT_MSG_EQ(OutcomeDatabase::CheckPath(ours), "", "an outcome database");
+    }
+};
+
+/**
+ * \ingroup intent-sharing-tests
+ * \brief Run identifiers: FNV-1a values, canonical numbers, and which entries identify a run.
+ */
+class RunParametersTestCase : public TestCase
+{
+  public:
+    RunParametersTestCase()
+        : TestCase("canonical parameters and run identifiers")
+    {
+    }
+
+  private:
+    void DoRun() override
+    {
+        // Published FNV-1a 64-bit test vectors.
+        NS_TEST_EXPECT_MSG_EQ(OutcomeDatabase::Hash(""), "cbf29ce484222325", "FNV-1a of ''");
+        NS_TEST_EXPECT_MSG_EQ(OutcomeDatabase::Hash("a"), "af63dc4c8601ec8c", "FNV-1a of 'a'");
+        NS_TEST_EXPECT_MSG_EQ(RunParameters::FormatDouble(25.0), "25", "integer");
+        NS_TEST_EXPECT_MSG_EQ(RunParameters::FormatDouble(0.2), "0.2", "shortest form");
+        NS_TEST_EXPECT_MSG_EQ(RunParameters::FormatDouble(1.2000000000000002),
+                              "1.2000000000000002",
+                              "every digit that matters");
+        NS_TEST_EXPECT_MSG_EQ(RunParameters::Quote("a\"b\\c\n"), "\"a\\\"b\\\\c\\n\"", "JSON");
+
+        auto make = [](const std::string& db, const std::string& density) {
+            RunParameters p;
+            p.AddOption("density", density);
+            p.AddOption("db", db, false);
+            p.AddObject(CreateObject<CoordinationController>());
+            return p;
+        };
+        RunParameters a = make("a.db", "25");
+        RunParameters b = make("b.db", "25");
+        RunParameters c = make("a.db", "15");
+        NS_TEST_EXPECT_MSG_EQ(a.GetRunId(), b.GetRunId(), "the database path does not count");
+        NS_TEST_EXPECT_MSG_NE(a.GetRunId(), c.GetRunId(), "the density does");
+        NS_TEST_EXPECT_MSG_NE(a.ToJson(), b.ToJson(), "but both are recorded");
+        const std::string json = a.ToJson();
+        NS_TEST_EXPECT_MSG_NE(json.find("\"ns3::CoordinationController\":{"),
+                              std::string::npos,
+                              "object section");
+        NS_TEST_EXPECT_MSG_NE(json.find("\"Horizon\":\"6s\""), std::string::npos, "time");
+        NS_TEST_EXPECT_MSG_NE(json.find("\"RvDeceleration\":\"-2\""), std::string::npos, "double");
+        NS_TEST_EXPECT_MSG_LT(json.find("\"Benefit\""), json.find("\"Horizon\""), "sorted keys");
+
+        // Two seeds of one configuration: different runs, one configuration.
+        const uint64_t run = RngSeedManager::GetRun();
+        RunParameters s1 = make("a.db", "25");
+        RunParameters s4 = make("a.db", "15");
+        RngSeedManager::SetRun(1);
+        s1.AddGlobalValues();
+        s4.AddGlobalValues();
+        RunParameters s2 = make("a.db", "25");
+        RngSeedManager::SetRun(2);
+        s2.AddGlobalValues();
+        RunParameters s3 = make("a.db", "25");
+        s3.AddGlobalValues();
+        RngSeedManager::SetRun(run);
+        NS_TEST_EXPECT_MSG_NE(s1.GetRunId(), s2.GetRunId(), "RngRun identifies the run");
+        NS_TEST_EXPECT_MSG_EQ(s2.GetRunId(), s3.GetRunId(), "same everything, same run");
+        NS_TEST_EXPECT_MSG_EQ(s1.GetConfigId(), s2.GetConfigId(), "seeds share a configuration");
+        NS_TEST_EXPECT_MSG_NE(s1.GetConfigId(), s4.GetConfigId(), "densities do not");
+        NS_TEST_EXPECT_MSG_NE(s2.ToJson().find("\"RngRun\":\"2\""), std::string::npos, "RngRun");
+    }
+};
+
+/**
+ * \ingroup intent-sharing-tests
+ * \brief The outcome database and the run parameters.
+ */
+class OutcomeDatabaseTestSuite : public TestSuite
+{
+  public:
+    OutcomeDatabaseTestSuite()
+        : TestSuite("intent-sharing-outcome-database", UNIT)
+    {
+        AddTestCase(new OutcomeDatabaseSchemaTestCase, TestCase::QUICK);
+        AddTestCase(new OutcomeDatabaseStatusTestCase, TestCase::QUICK);
+        AddTestCase(new OutcomeDatabasePathTestCase, TestCase::QUICK);
+        AddTestCase(new RunParametersTestCase, TestCase::QUICK);
+    }
+};
+
+} // namespace
+
+static OutcomeDatabaseTestSuite g_outcomeDatabaseTestSuite; //!< Static variable for registration
