@@ -378,23 +378,48 @@ def submit_slurm(campaign, todo, args):
            "--output=" + os.path.join(slurm_dir, "merge-%j.out")] + extra
     if jobs:
         cmd.append("--dependency=afterany:" + ":".join(jobs))
-    if args.wait:
-        cmd.append("--wait")
     cmd += ["--wrap", "exec %s %s merge %s" % (shlex.quote(sys.executable), shlex.quote(script),
                                                shlex.quote(campaign.dir))]
-    if args.wait:
-        print("campaign: waiting for the runs and the merge job", file=sys.stderr)
     job = sbatch(cmd)
     print("campaign: merge job %s (after %s) writes %s" % (
         job, ", ".join(jobs) or "nothing", os.path.join(campaign.dir, "outcomes.db")),
         file=sys.stderr)
     if args.wait:
+        wait_slurm(campaign, job)
         counts = campaign.counts()
         print("campaign: " + ", ".join("%d %s" % (v, k) for k, v in counts.items()),
               file=sys.stderr)
+        merged = os.path.join(campaign.dir, "outcomes.db")
+        if not os.path.isfile(merged):
+            print("campaign: the merge job wrote no %s (see %s)" % (
+                merged, os.path.join(slurm_dir, "merge-%s.out" % job)), file=sys.stderr)
+            return 1
         return 0 if counts["complete"] == len(campaign.runs()) else 1
     print("campaign: follow it with: %s status %s" % (script, campaign.dir), file=sys.stderr)
     return 0
+
+
+def wait_slurm(campaign, merge_job):
+    """Waits for the merge job (which waits for the arrays), printing progress."""
+    last = None
+    start = time.time()
+    while True:
+        try:
+            out = subprocess.run(["squeue", "-h", "-j", merge_job, "-o", "%T"], timeout=60,
+                                 stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
+                                 universal_newlines=True)
+            queued = out.returncode == 0 and out.stdout.strip() != ""
+        except subprocess.TimeoutExpired:
+            queued = True
+        counts = campaign.counts()
+        text = ", ".join("%d %s" % (v, k) for k, v in counts.items())
+        if text != last:
+            print("campaign: %s after %s" % (text, fmt_time(time.time() - start)),
+                  file=sys.stderr)
+            last = text
+        if not queued:
+            return
+        time.sleep(1)
 
 
 def _mkdir(d):
@@ -559,7 +584,8 @@ def main(argv=None):
     r.add_argument("--no-build", action="store_true", help="do not build first")
     r.add_argument("--no-merge", action="store_true", help="do not merge at the end")
     r.add_argument("--slurm", action="store_true", help="submit a SLURM job array instead")
-    r.add_argument("--wait", action="store_true", help="with --slurm: wait until merged")
+    r.add_argument("--wait", action="store_true",
+                   help="with --slurm: wait until merged, showing progress")
     r.add_argument("--slurm-arg", action="append", default=[],
                    help="sbatch options, e.g. --slurm-arg='--partition=short --time=2:00:00'")
     r.add_argument("--slurm-throttle", type=int, default=0,

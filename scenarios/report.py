@@ -218,8 +218,10 @@ def markdown(rows, ignored):
         for r in rows:
             if r["scenario"] != scenario:
                 continue
-            offs = "-" if r["offset_p50"] is None else "%+.1f / %+.1f / %+.1f" % (
-                r["offset_p10"], r["offset_p50"], r["offset_p90"])
+            # round(..) + 0.0 turns -0.0 into 0.0.
+            offs = "-" if r["offset_p50"] is None else " / ".join(
+                "%+.1f" % (round(r[k], 1) + 0.0) for k in ("offset_p10", "offset_p50",
+                                                            "offset_p90"))
             cells = ["%g" % r["density"], r["predictor"], r["variant"] or "-", str(r["runs"]),
                      str(r["coordinations"]),
                      fmt(r["successful_per_veh_h"], r["successful_per_veh_h_ci"]),
