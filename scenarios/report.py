@@ -288,6 +288,8 @@ def plot(groups, rows, out_dir):
                 if offs:
                     ax.hist(offs, bins=bins, density=True, histtype="step", linewidth=1.5,
                             label="%s, %d lane changes" % (label, len(offs)))
+            # Log scale: intent's single peak and the baseline's long tails on one axis.
+            ax.set_yscale("log")
             ax.set_title("%s, %g veh/km/lane" % (scenario, density))
             ax.set_xlabel("intended - actual lane-change time [s]")
             ax.grid(alpha=0.3)
