@@ -224,8 +224,10 @@ class Campaign:
                                                                      "missing")]
 
 
-def execute(campaign, name, args, owner):
-    """Runs one program in its directory (replacing any earlier attempt); returns its exit code."""
+def execute(campaign, name, args, owner=None):
+    """Runs one program in its directory (replacing any earlier attempt); returns its exit code.
+
+    owner: what status() checks while the database says `running` (None: the program's pid)."""
     d = campaign.run_dir(name)
     os.makedirs(d, exist_ok=True)
     for f in ("outcomes.db", "outcomes.db-journal", "stdout.log", "stderr.log", "exit-code"):
@@ -233,14 +235,15 @@ def execute(campaign, name, args, owner):
             os.remove(os.path.join(d, f))
         except FileNotFoundError:
             pass
-    with open(os.path.join(d, "owner"), "w") as f:
-        f.write(owner)
     cmd = [campaign.binary] + args
     with open(os.path.join(d, "args.json"), "w") as f:
         json.dump(cmd, f)
     with open(os.path.join(d, "stdout.log"), "w") as out, \
             open(os.path.join(d, "stderr.log"), "w") as err:
         proc = subprocess.Popen(cmd, cwd=d, stdout=out, stderr=err, start_new_session=True)
+        # Who runs it: the program itself locally, the array job on SLURM.
+        with open(os.path.join(d, "owner"), "w") as f:
+            f.write(owner if owner else "pid %s %d\n" % (socket.gethostname(), proc.pid))
         with _LOCK:
             _CHILDREN.add(proc)
         try:
@@ -299,7 +302,7 @@ def run_local(campaign, todo, jobs):
     if not todo:
         return 0
     start = time.time()
-    owner = "pid %s %d" % (socket.gethostname(), os.getpid())
+    owner = None  # the program's own pid
     failed = []
     finished = 0
     old = signal.signal(signal.SIGTERM, stop_children)
@@ -502,7 +505,9 @@ def cmd_task(args):
     if campaign.status(name) == "complete":
         print("campaign: %s is complete already" % name)
         return 0
-    owner = "slurm %s %s" % (socket.gethostname(), os.environ.get("SLURM_ARRAY_JOB_ID", "?"))
+    # This task alone (JOB_TASK), so that a task killed while others run counts as interrupted.
+    owner = "slurm %s %s_%s" % (socket.gethostname(), os.environ.get("SLURM_ARRAY_JOB_ID", "?"),
+                                os.environ.get("SLURM_ARRAY_TASK_ID", "?"))
     rc = execute(campaign, name, runs[name], owner)
     print("campaign: %s: exit %d, %s" % (name, rc, campaign.status(name)))
     return rc

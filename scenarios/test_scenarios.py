@@ -237,13 +237,14 @@ class Merge(unittest.TestCase):
 
 FAKE_PROGRAM = textwrap.dedent("""\
     #!/usr/bin/env python3
-    # Stands in for highway-intent: writes one complete run, or fails for RngRun=FAIL_RUN
-    # while the marker file exists.
-    import json, os, sqlite3, sys
+    # Stands in for highway-intent: writes one complete run; while the marker file exists,
+    # RngRun 2 fails (exit 1) and RngRun 3 is killed after writing its `running` row.
+    import json, os, signal, sqlite3, sys
     sys.path.insert(0, {here!r})
     import test_scenarios
     opts = dict(a[2:].split("=", 1) for a in sys.argv[1:])
-    if os.path.exists({marker!r}) and opts["RngRun"] == "2":
+    broken = os.path.exists({marker!r})
+    if broken and opts["RngRun"] == "2":
         sys.exit(1)
     run = dict(run_id="r" + "-".join(sorted(opts.values())), config=opts["predictor"],
                scenario=opts["scenario"], density=float(opts["density"]),
@@ -251,6 +252,9 @@ FAKE_PROGRAM = textwrap.dedent("""\
                status="complete", success=[0.0], negotiation=0, execution=1,
                options={{k: v for k, v in opts.items() if k not in ("scenario", "density",
                                                                    "predictor", "RngRun")}})
+    if broken and opts["RngRun"] == "3":
+        test_scenarios.make_db(opts["db"], [dict(run, status="running")])
+        os.kill(os.getpid(), signal.SIGKILL)
     test_scenarios.make_db(opts["db"], [run])
 """)
 
@@ -282,25 +286,25 @@ class LocalCampaign(unittest.TestCase):
             d = os.path.join(tmp, "c")
             argv = ["run", d, "--binary", program, "--scenarios", "no-obstacle",
                     "--densities", "15", "--predictors", "baseline", "intent", "--runs", "1",
-                    "2", "--jobs", "2"]
+                    "2", "3", "--jobs", "2"]
             err = io.StringIO()
             with redirect_stderr(err):
                 rc = campaign.main(argv)
-            self.assertEqual(rc, 1, "two runs fail")
-            self.assertIn("[4/4]", err.getvalue())
+            self.assertEqual(rc, 1, "four runs fail")
+            self.assertIn("[6/6]", err.getvalue())
             out = io.StringIO()
             with redirect_stdout(out):
                 self.assertEqual(campaign.main(["status", d]), 3)
-            self.assertIn("4 runs: 2 complete, 0 running, 0 interrupted, 2 failed, 0 missing",
+            self.assertIn("6 runs: 2 complete, 0 running, 2 interrupted, 2 failed, 0 missing",
                           out.getvalue())
             os.remove(marker)
             err = io.StringIO()
             with redirect_stderr(err):
-                rc = campaign.main(["run", d])  # resumes: only the two failed runs again
+                rc = campaign.main(["run", d])  # resumes: only the failed and killed runs
             self.assertEqual(rc, 0)
-            self.assertIn("4 runs, 2 complete, 2 to run", err.getvalue())
+            self.assertIn("6 runs, 2 complete, 4 to run", err.getvalue())
             self.assertEqual(outcomes.summary(os.path.join(d, "outcomes.db"))["runs"]["complete"],
-                             4)
+                             6)
             with redirect_stderr(io.StringIO()):
                 self.assertEqual(campaign.main(["run", d, "--densities", "25"]), 2,
                                  "another grid in the same directory is refused")
