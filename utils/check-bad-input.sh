@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-2.0-only
+#
+# Checks that highway-intent refuses bad input with a message and exit status 1 (not an abort,
+# not a silent default) before anything is simulated or written, leaving an existing database
+# byte for byte unchanged.
+#
+# Usage: utils/check-bad-input.sh [default|optimized]   (a built tree: ./test.py first)
+set -euo pipefail
+
+ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+PROFILE=${1:-default}
+BIN="$ROOT/build/ns-3.37-$PROFILE/build/contrib/intent-sharing/examples/ns3.37-highway-intent-$PROFILE"
+[ -x "$BIN" ] || { echo "check-bad-input: no $BIN (build first)" >&2; exit 1; }
+WORK=$(mktemp -d)
+trap 'rm -rf "$WORK"' EXIT
+cd "$WORK"
+
+# A database with one complete run, to be left alone.
+"$BIN" --length=1000 --duration=2 --warmup=0 --quiet >/dev/null
+before=$(sha256sum outcomes.db)
+echo "not a database" >notes.db
+
+bad=0
+while IFS='|' read -r args expect; do
+    [ -n "$args" ] || continue
+    # shellcheck disable=SC2086
+    if out=$("$BIN" --length=1000 --duration=2 --warmup=0 $args 2>&1 >/dev/null); then
+        rc=0
+    else
+        rc=$?
+    fi
+    if [ "$rc" != 1 ] || ! grep -q -- "$expect" <<<"$out"; then
+        echo "check-bad-input: $args: exit $rc, message: $(head -1 <<<"$out")" >&2
+        bad=1
+    fi
+done <<'EOF'
+--density=25x|--density=25x: not a number
+--duration=inf|not a number
+--warmup=-1|--warmup must be >= 0
+--truckShare=0.9|--truckShare=0.9 does not fit
+--dPred=2000|--dPred must be within (0, 1000)
+--scenario=somewhere|unknown --scenario
+--channel=wave|not available in this build
+--pcap=trace|needs --channel=wave
+--quiet=maybe|--quiet=maybe
+--RngRun=3x|--RngRun=3x: not a non-negative integer
+--ns3::HighwayTraffic::CarTimeGap=1.2x|CarTimeGap=1.2x: not a number
+--ns3::CoordinationController::Horizon=1s|must be at least ns3::CoordinationController::TriggerWindow
+--ns3::CoordinationController::Horizon=1sx|not a time
+--ns3::CoordinationController::Predictor=oracle|not one of baseline|baseline-ca|intent
+--density=200|does not fit
+--db=/nonexistent-directory/x.db|does not exist
+--db=notes.db|not a database
+EOF
+[ "$(sha256sum outcomes.db)" = "$before" ] || { echo "check-bad-input: outcomes.db changed" >&2; bad=1; }
+[ "$(cat notes.db)" = "not a database" ] || { echo "check-bad-input: notes.db changed" >&2; bad=1; }
+[ $bad = 0 ] || exit 1
+echo "check-bad-input: every bad input refused with exit 1, databases unchanged"
