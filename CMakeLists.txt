@@ -7,6 +7,14 @@
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # The module object library does not inherit the include path of the Eigen3::Eigen target.
 include_directories(${EIGEN3_INCLUDE_DIRS})
+# Outcomes are written with SQLite's C API (libsqlite3-dev; utils/bootstrap.sh installs it).
+find_package(SQLite3 REQUIRED)
+include_directories(${SQLite3_INCLUDE_DIRS})
+
+# Recorded with every run (runs.module_version, runs.ns3_version).
+set(INTENT_SHARING_VERSION 0.1)
+add_definitions(-DINTENT_SHARING_VERSION="${INTENT_SHARING_VERSION}"
+                -DINTENT_SHARING_NS3_VERSION="${NS3_VER}")
 
 set(intent_sharing_sources
     model/road-geometry.cc
@@ -44,6 +52,8 @@ set(intent_sharing_sources
     model/highway-wifi-phy.cc
     helper/highway-wifi-phy-helper.cc
     helper/highway-wifi-helper.cc
+    model/outcome-database.cc
+    helper/run-parameters.cc
 )
 
 set(intent_sharing_headers
@@ -86,6 +96,8 @@ set(intent_sharing_headers
     model/highway-wifi-phy.h
     helper/highway-wifi-phy-helper.h
     helper/highway-wifi-helper.h
+    model/outcome-database.h
+    helper/run-parameters.h
 )
 
 set(intent_sharing_test_sources
@@ -105,6 +117,7 @@ set(intent_sharing_test_sources
     test/mscm-codec-checks.cc
     test/mscm-header-test-suite.cc
     test/radio-test-suite.cc
+    test/outcome-database-test-suite.cc
 )
 
 build_lib(
@@ -119,5 +132,6 @@ build_lib(
                     ${libmobility}
                     ${libcore}
                     Eigen3::Eigen
+                    SQLite::SQLite3
   TEST_SOURCES ${intent_sharing_test_sources}
 )
