@@ -120,7 +120,7 @@ MscmApplication::GetTypeId()
                           MakeTimeChecker(Seconds(0)))
             .AddAttribute("Protocol",
                           "Packet-socket protocol number of MSCM frames (802.11p)",
-                          UintegerValue(0x88dc),
+                          UintegerValue(0x88b5),
                           MakeUintegerAccessor(&MscmApplication::m_protocol),
                           MakeUintegerChecker<uint16_t>())
             .AddTraceSource("Tx",

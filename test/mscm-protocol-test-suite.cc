@@ -284,7 +284,7 @@ class MscmAdversityTestCase : public TestCase
             PacketSocketAddress to;
             to.SetSingleDevice(dev->GetIfIndex());
             to.SetPhysicalAddress(dev->GetBroadcast());
-            to.SetProtocol(0x88dc);
+            to.SetProtocol(0x88b5);
             m_forger->Bind();
             m_forger->Connect(to);
             w.App(3)->TraceConnectWithoutContext("Rx",
