@@ -118,17 +118,12 @@ IntentV2xPredictor::Select(const TrafficState& world, uint32_t ego)
 
     // 3. The window: the sensed vehicles, the heard ones up to dPred ahead and the first heard
     // beyond it in each lane, and the `behind` nearest known ones behind in each lane.
-    constexpr uint32_t MAX_LANES = 16;
-    uint32_t edge[MAX_LANES];
-    for (uint32_t l = 0; l < MAX_LANES; ++l)
-    {
-        edge[l] = TrafficState::NONE;
-    }
+    m_edge.assign(lanes, TrafficState::NONE);
     m_order.clear();
     for (uint32_t k = 0; k < m_candidates.size(); ++k)
     {
         Candidate& c = m_candidates[k];
-        if (c.lane >= lanes || c.lane >= MAX_LANES)
+        if (c.lane >= lanes)
         {
             continue;
         }
@@ -138,12 +133,12 @@ IntentV2xPredictor::Select(const TrafficState& world, uint32_t ego)
             {
                 c.keep = true;
             }
-            else if (!c.sensed &&
-                     (edge[c.lane] == TrafficState::NONE || c.d < m_candidates[edge[c.lane]].d ||
-                      (c.d == m_candidates[edge[c.lane]].d &&
-                       c.id < m_candidates[edge[c.lane]].id)))
+            else if (!c.sensed && (m_edge[c.lane] == TrafficState::NONE ||
+                                   c.d < m_candidates[m_edge[c.lane]].d ||
+                                   (c.d == m_candidates[m_edge[c.lane]].d &&
+                                    c.id < m_candidates[m_edge[c.lane]].id)))
             {
-                edge[c.lane] = k;
+                m_edge[c.lane] = k;
             }
         }
         else
@@ -151,11 +146,11 @@ IntentV2xPredictor::Select(const TrafficState& world, uint32_t ego)
             m_order.push_back(k);
         }
     }
-    for (uint32_t l = 0; l < lanes && l < MAX_LANES; ++l)
+    for (uint32_t e : m_edge)
     {
-        if (edge[l] != TrafficState::NONE)
+        if (e != TrafficState::NONE)
         {
-            m_candidates[edge[l]].keep = true;
+            m_candidates[e].keep = true;
         }
     }
     // Behind: nearest first in each lane (identifier breaks ties, for determinism).

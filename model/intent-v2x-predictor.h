@@ -18,8 +18,6 @@
 namespace ns3
 {
 
-class ReceivedIntent;
-
 /**
  * \brief Over-the-air intent sharing ("intent-v2x"): the ego's forecast, and its own planned
  * trajectory, from what the ego knows: itself, its sensors' view of its immediate neighbours
@@ -184,6 +182,7 @@ class IntentV2xPredictor : public TrajectoryPredictor
     std::vector<Candidate> m_candidates;         //!< scratch: known vehicles
     std::vector<uint32_t> m_order;               //!< scratch: candidate indices
     std::vector<uint32_t> m_sensed;              //!< scratch: sensed neighbours (world indices)
+    std::vector<uint32_t> m_edge;                //!< scratch: per lane, first heard beyond dPred
     std::vector<uint32_t> m_egoOnly;             //!< scratch: {ego}
     std::vector<const ReceivedIntent*> m_follow; //!< per window vehicle: its Intent or nullptr
     std::vector<uint32_t> m_snapLane;            //!< per window vehicle: its Intent's lane now

@@ -135,6 +135,20 @@ class ReceivedIntent
      */
     double At(double t, double& s, double& v, uint32_t& lane) const;
 
+    /**
+     * \brief How far a new plan departs from this Intent (the sender's check of the tracking
+     * rule: send again when the plan changed significantly since the last Intent sent).
+     * \param plan the new plan's points
+     * \param road the road (positions compared on it, so wrapped or not does not matter)
+     * \param maxDs output: the largest position difference at the plan's point times [m]
+     * \param maxDv output: the largest speed difference at those times [m/s]
+     * \return true if the lane differs at any of those times
+     */
+    bool Compare(const std::vector<MscmTrajectoryPoint>& plan,
+                 const RoadGeometry& road,
+                 double& maxDs,
+                 double& maxDv) const;
+
   private:
     ReceivedIntent() = default;
 

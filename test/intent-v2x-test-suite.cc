@@ -246,6 +246,20 @@ class ReceivedIntentTestCase : public TestCase
         li = ReceivedIntent::Create(MakeIntent(2, 0.0, 5.3, late), road, types);
         NS_TEST_ASSERT_MSG_EQ((li ? li->GetType() : 9u), 0u, "5.3 m long: a car, not an obstacle");
 
+        // The tracking rule's comparison of a new plan with the last Intent sent.
+        double maxDs;
+        double maxDv;
+        NS_TEST_ASSERT_MSG_EQ(in->Compare(pts, road, maxDs, maxDv), false, "same lanes");
+        NS_TEST_ASSERT_MSG_EQ_TOL(maxDs, 0.0, 1e-9, "same plan: no position difference");
+        NS_TEST_ASSERT_MSG_EQ_TOL(maxDv, 0.0, 1e-9, "same plan: no speed difference");
+        auto moved = pts;
+        moved[4].s += 4.5;
+        moved[7].v -= 0.6;
+        moved[9].lane = 1;
+        NS_TEST_ASSERT_MSG_EQ(in->Compare(moved, road, maxDs, maxDv), true, "a lane differs");
+        NS_TEST_ASSERT_MSG_EQ_TOL(maxDs, 4.5, 1e-9, "the largest position difference");
+        NS_TEST_ASSERT_MSG_EQ_TOL(maxDv, 0.6, 1e-9, "the largest speed difference");
+
         // Malformed contents are rejected, never queried.
         MscmMessage bad = MakeIntent(3, 0.0, 5.0, late);
         bad.type = MscmMessage::REQUEST;
