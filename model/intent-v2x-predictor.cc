@@ -77,7 +77,9 @@ IntentV2xPredictor::Select(const TrafficState& world, uint32_t ego)
                                 d,
                                 true,
                                 true,
-                                nullptr});
+                                nullptr,
+                                0.0,
+                                0.0});
     }
     const size_t nSensed = m_candidates.size();
 
@@ -101,18 +103,33 @@ IntentV2xPredictor::Select(const TrafficState& world, uint32_t ego)
                 Candidate& c = m_candidates[k];
                 if (c.id == in.GetSender())
                 {
-                    // Sensed and heard: its plan says more than its current speed.
-                    c.lane = lane;
-                    c.s = s;
-                    c.v = v;
+                    // Sensed and heard: its plan says more than its current speed. Anchored,
+                    // the plan is shifted to start where the sensors see the vehicle now
+                    // (an Intent may be up to the tracking thresholds off); a plan whose lane
+                    // now is not the sensed one is not trusted.
+                    if (!m_config.anchorToSensors)
+                    {
+                        c.lane = lane;
+                        c.s = s;
+                        c.v = v;
+                        c.d = d;
+                    }
+                    else if (lane != c.lane)
+                    {
+                        return;
+                    }
+                    else
+                    {
+                        c.ds = road.Signed(s, c.s);
+                        c.dv = c.v - v;
+                    }
                     c.a = a;
-                    c.d = d;
                     c.intent = &in;
                     return;
                 }
             }
             m_candidates.push_back(
-                {in.GetSender(), in.GetType(), lane, s, v, a, d, false, false, &in});
+                {in.GetSender(), in.GetType(), lane, s, v, a, d, false, false, &in, 0.0, 0.0});
         });
     }
 
@@ -197,7 +214,11 @@ IntentV2xPredictor::SnapKinematics()
         double s;
         double v;
         const double a = in->At(t, s, v, m_snapLane[i]);
-        m_window.SetKinematics(i, s, v, a);
+        const double tau = t - m_t0;
+        m_window.SetKinematics(i,
+                               m_window.GetRoad().Wrap(s + m_offsetS[i] + m_offsetV[i] * tau),
+                               std::max(0.0, v + m_offsetV[i]),
+                               a);
     }
     m_window.SortLanes();
 }
@@ -246,6 +267,9 @@ IntentV2xPredictor::Predict(const TrafficState& world,
         return m_candidates[x].id < m_candidates[y].id;
     });
     m_follow.assign(1, nullptr);
+    m_offsetS.assign(1, 0.0);
+    m_offsetV.assign(1, 0.0);
+    m_t0 = world.GetTime();
     m_lastHeard = 0;
     m_lastSensedOnly = 0;
     for (uint32_t k : m_order)
@@ -265,6 +289,8 @@ IntentV2xPredictor::Predict(const TrafficState& world,
         m_window.SetFrozen(i, true);
         m_window.SetKinematics(i, c.s, c.v, c.a);
         m_follow.push_back(c.intent);
+        m_offsetS.push_back(c.ds);
+        m_offsetV.push_back(c.dv);
         if (c.intent)
         {
             ++m_lastHeard;

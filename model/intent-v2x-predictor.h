@@ -44,6 +44,9 @@ class IntentV2xPredictor : public TrajectoryPredictor
         double maxIntentAge = 1.5; //!< an older Intent is ignored [s]
         /// Sensed neighbours farther than this are not seen [m] (default: the baseline's, none)
         double sensorRange = std::numeric_limits<double>::infinity();
+        /// A vehicle both sensed and heard: its Intent's trajectory, shifted so that it starts
+        /// at the sensed position and speed (true), or the Intent alone (false).
+        bool anchorToSensors = true;
     };
 
     /**
@@ -155,6 +158,8 @@ class IntentV2xPredictor : public TrajectoryPredictor
         bool sensed;                  //!< seen by the ego's sensors
         bool keep;                    //!< selected for the window
         const ReceivedIntent* intent; //!< its Intent, or nullptr
+        double ds;                    //!< sensed minus the Intent's position now [m]
+        double dv;                    //!< sensed minus the Intent's speed now [m/s]
     };
 
     /// \brief Gathers and selects the candidates of one ego.
@@ -185,12 +190,15 @@ class IntentV2xPredictor : public TrajectoryPredictor
     std::vector<uint32_t> m_edge;                //!< scratch: per lane, first heard beyond dPred
     std::vector<uint32_t> m_egoOnly;             //!< scratch: {ego}
     std::vector<const ReceivedIntent*> m_follow; //!< per window vehicle: its Intent or nullptr
-    std::vector<uint32_t> m_snapLane;            //!< per window vehicle: its Intent's lane now
-    std::vector<double> m_unwrap;                //!< per window vehicle: unwrapping offset [m]
-    std::vector<double> m_lastS;                 //!< per window vehicle: last recorded position [m]
-    PredictedScene m_planScene;                  //!< scratch scene of Plan
-    uint32_t m_lastHeard = 0;                    //!< heard vehicles in the last window
-    uint32_t m_lastSensedOnly = 0;               //!< sensed-only vehicles in the last window
+    std::vector<double> m_offsetS;    //!< per window vehicle: position anchoring offset [m]
+    std::vector<double> m_offsetV;    //!< per window vehicle: speed anchoring offset [m/s]
+    double m_t0 = 0.0;                //!< time of the prediction [s]
+    std::vector<uint32_t> m_snapLane; //!< per window vehicle: its Intent's lane now
+    std::vector<double> m_unwrap;     //!< per window vehicle: unwrapping offset [m]
+    std::vector<double> m_lastS;      //!< per window vehicle: last recorded position [m]
+    PredictedScene m_planScene;       //!< scratch scene of Plan
+    uint32_t m_lastHeard = 0;         //!< heard vehicles in the last window
+    uint32_t m_lastSensedOnly = 0;    //!< sensed-only vehicles in the last window
 };
 
 } // namespace ns3

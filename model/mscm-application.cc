@@ -101,6 +101,13 @@ MscmApplication::GetTypeId()
                           DoubleValue(0.5),
                           MakeDoubleAccessor(&MscmApplication::m_intentSpeed),
                           MakeDoubleChecker<double>(0.0))
+            .AddAttribute("PlanCheckInterval",
+                          "Tracking trajectories: how often the vehicle recomputes its plan and "
+                          "compares it, over the horizon, with its last Intent (0: compare only "
+                          "its current position and speed with the last Intent, every step)",
+                          TimeValue(MilliSeconds(200)),
+                          MakeTimeAccessor(&MscmApplication::m_planCheckInterval),
+                          MakeTimeChecker(Seconds(0)))
             .AddAttribute("IntentPointInterval",
                           "Time between two points of the trajectory an Intent carries",
                           TimeValue(MilliSeconds(500)),
@@ -218,6 +225,7 @@ MscmApplication::StartApplication()
     m_running = true;
     // Vehicles do not all start their Intent cycle on the same step.
     m_lastIntentTime = Now() - m_random->GetValue(0.0, m_intentInterval.GetSeconds());
+    m_nextPlanCheck = Now() + m_random->GetValue(0.0, m_planCheckInterval.GetSeconds());
     m_lastIntent.reset();
     if (m_ideal)
     {
@@ -343,41 +351,64 @@ MscmApplication::TrackIntent()
         return;
     }
     const double now = Now();
-    if (now - m_lastIntentTime + 1e-9 >= m_intentInterval.GetSeconds())
+    if (now - m_lastIntentTime + 1e-9 >= m_intentInterval.GetSeconds() || !m_lastIntent)
     {
-        SendIntent();
+        if (now - m_lastIntentTime + 1e-9 >= m_intentInterval.GetSeconds())
+        {
+            ComputePlan();
+            SendIntent();
+        }
         return;
     }
+    // Where the vehicle is against where its last Intent placed it (cheap, every step).
     const TrafficState& w = m_traffic->GetState();
     double s;
     double v;
     uint32_t lane;
-    if (!m_lastIntent)
-    {
-        return;
-    }
     m_lastIntent->At(now, s, v, lane);
     const double ds = w.GetRoad().Signed(w.GetRoad().Wrap(s), w.GetPosition(m_vehicle));
     if (std::abs(ds) > m_intentPosition || std::abs(v - w.GetSpeed(m_vehicle)) > m_intentSpeed ||
         lane != w.GetLane(m_vehicle))
     {
+        ComputePlan();
         SendIntent();
+        return;
     }
+    // What it now plans against what it announced, over the whole horizon.
+    if (m_planCheckInterval.IsStrictlyPositive() && now + 1e-9 >= m_nextPlanCheck)
+    {
+        m_nextPlanCheck +=
+            m_planCheckInterval.GetSeconds() *
+            std::max(1.0,
+                     std::ceil((now + 1e-9 - m_nextPlanCheck) / m_planCheckInterval.GetSeconds()));
+        ComputePlan();
+        double maxDs;
+        double maxDv;
+        const bool otherLane = m_lastIntent->Compare(m_plan, w.GetRoad(), maxDs, maxDv);
+        if (otherLane || maxDs > m_intentPosition || maxDv > m_intentSpeed)
+        {
+            SendIntent();
+        }
+    }
+}
+
+void
+MscmApplication::ComputePlan()
+{
+    // Once per plan is often enough to forget what nobody may use any more.
+    m_store.Expire(Now(), m_controller->GetMaxIntentAge());
+    IntentV2xPredictor& planner = m_controller->GetPlanner();
+    planner.SetStore(&m_store);
+    planner.Plan(m_traffic->GetState(),
+                 m_vehicle,
+                 m_intentHorizon.GetSeconds(),
+                 m_intentPointInterval.GetSeconds(),
+                 m_plan);
 }
 
 void
 MscmApplication::SendIntent()
 {
-    const TrafficState& w = m_traffic->GetState();
-    // Once per Intent is often enough to forget what nobody may use any more.
-    m_store.Expire(Now(), m_controller->GetMaxIntentAge());
-    IntentV2xPredictor& planner = m_controller->GetPlanner();
-    planner.SetStore(&m_store);
-    planner.Plan(w,
-                 m_vehicle,
-                 m_intentHorizon.GetSeconds(),
-                 m_intentPointInterval.GetSeconds(),
-                 m_plan);
     MscmMessage m;
     m.type = MscmMessage::INTENT;
     m.timestamp = Now();

@@ -162,7 +162,9 @@ class MscmApplication : public Application, private MscmAgent::Actions
     void HandleRead(Ptr<Socket> socket);
     /// \brief Hands a packet to the socket (after the jitter).
     void Transmit(Ptr<Packet> packet);
-    /// \brief Computes the planned trajectory and sends an Intent.
+    /// \brief Computes the vehicle's planned trajectory into m_plan.
+    void ComputePlan();
+    /// \brief Sends an Intent carrying m_plan.
     void SendIntent();
 
     Ptr<CoordinationController> m_controller;           //!< the run
@@ -192,6 +194,8 @@ class MscmApplication : public Application, private MscmAgent::Actions
     Time m_intentInterval;        //!< Intent at least this often
     double m_intentPosition;      //!< tracking threshold on position [m]
     double m_intentSpeed;         //!< tracking threshold on speed [m/s]
+    Time m_planCheckInterval;     //!< plan-versus-Intent comparison period
+    double m_nextPlanCheck = 0.0; //!< next comparison [s]
     Time m_intentPointInterval;   //!< time between trajectory points
     Time m_intentHorizon;         //!< length of the planned trajectory
     Time m_maxJitter;             //!< 802.11p transmit jitter
