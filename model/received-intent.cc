@@ -125,4 +125,26 @@ ReceivedIntent::At(double t, double& s, double& v, uint32_t& lane) const
     return a;
 }
 
+bool
+ReceivedIntent::Compare(const std::vector<MscmTrajectoryPoint>& plan,
+                        const RoadGeometry& road,
+                        double& maxDs,
+                        double& maxDv) const
+{
+    maxDs = 0.0;
+    maxDv = 0.0;
+    bool laneDiffers = false;
+    for (const MscmTrajectoryPoint& p : plan)
+    {
+        double s;
+        double v;
+        uint32_t lane;
+        At(p.t, s, v, lane);
+        maxDs = std::max(maxDs, std::abs(road.Signed(road.Wrap(s), road.Wrap(p.s))));
+        maxDv = std::max(maxDv, std::abs(v - p.v));
+        laneDiffers = laneDiffers || lane != p.lane;
+    }
+    return laneDiffers;
+}
+
 } // namespace ns3
