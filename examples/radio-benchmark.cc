@@ -26,6 +26,7 @@
 #include "ns3/wifi-phy.h"
 
 #include <chrono>
+#include <ctime>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -43,19 +44,20 @@ const uint16_t PROTOCOL = 0x88b5;
 /// Program options.
 struct Parameters
 {
-    double density = 25.0;         //!< vehicles per km per lane
-    double length = 5000.0;        //!< road length [m]
-    double rate = 1.0;             //!< broadcasts per second per vehicle
-    uint32_t size = 200;           //!< payload bytes
-    double seconds = 10.0;         //!< simulated seconds
-    std::string channel = "both";  //!< stock, highway or both
-    double txPower = 23.0;         //!< transmit power [dBm]
-    double rxSensitivity = -101.0; //!< RxSensitivity [dBm]
-    double floor = -1000.0;        //!< InterferenceFloor [dBm]
-    bool nakagami = false;         //!< Nakagami fading
-    bool pdr = false;              //!< packet delivery ratio by distance
-    double binWidth = 100.0;       //!< PDR bin width [m]
-    double maxDistance = 1000.0;   //!< PDR up to this distance [m]
+    double density = 25.0;             //!< vehicles per km per lane
+    double length = 5000.0;            //!< road length [m]
+    double rate = 1.0;                 //!< broadcasts per second per vehicle
+    uint32_t size = 200;               //!< payload bytes
+    double seconds = 10.0;             //!< simulated seconds
+    std::string channel = "both";      //!< stock, highway or both
+    double txPower = 23.0;             //!< transmit power [dBm]
+    double rxSensitivity = -101.0;     //!< RxSensitivity [dBm]
+    double floor = -1000.0;            //!< InterferenceFloor [dBm]
+    double interferenceOnly = -1000.0; //!< InterferenceOnlyThreshold [dBm]
+    bool nakagami = false;             //!< Nakagami fading
+    bool pdr = false;                  //!< packet delivery ratio by distance
+    double binWidth = 100.0;           //!< PDR bin width [m]
+    double maxDistance = 1000.0;       //!< PDR up to this distance [m]
 
     /// \return an error message, empty if the parameters are valid
     std::string Validate() const
@@ -87,12 +89,14 @@ struct Result
     uint32_t nodes = 0;              //!< vehicles
     double setupSeconds = 0;         //!< wall time to build the scenario
     double runSeconds = 0;           //!< wall time of Simulator::Run
+    double runCpuSeconds = 0;        //!< CPU time of Simulator::Run
     uint64_t sent = 0;               //!< broadcasts sent by sockets
     uint64_t phyRxEnd = 0;           //!< frames decoded by PHYs
     uint64_t phyRxDrop = 0;          //!< signals dropped by PHYs (all reasons)
     uint64_t received = 0;           //!< packets received by sockets
     uint64_t candidates = 0;         //!< highway channel: candidate pairs evaluated
     uint64_t channelSignals = 0;     //!< highway channel: signals scheduled
+    uint64_t interferenceOnly = 0;   //!< highway channel: of which as interference only
     std::vector<uint64_t> eligible;  //!< PDR: pairs per distance bin at send time
     std::vector<uint64_t> delivered; //!< PDR: receptions per distance bin
 };
@@ -201,6 +205,7 @@ RunOne(const Parameters& p, const std::string& kind, Result& r)
     wifi.SetTxPower(p.txPower);
     wifi.SetRxSensitivity(p.rxSensitivity);
     wifi.SetInterferenceFloor(p.floor);
+    wifi.SetInterferenceOnlyThreshold(p.interferenceOnly);
     wifi.SetNakagami(p.nakagami);
     NetDeviceContainer devices = wifi.Install(nodes);
     wifi.AssignStreams(devices, 1000);
@@ -240,12 +245,15 @@ RunOne(const Parameters& p, const std::string& kind, Result& r)
     Simulator::Stop(Seconds(p.seconds));
     r.setupSeconds = Since(t0);
     auto t1 = std::chrono::steady_clock::now();
+    std::clock_t c1 = std::clock();
     Simulator::Run();
+    r.runCpuSeconds = static_cast<double>(std::clock() - c1) / CLOCKS_PER_SEC;
     r.runSeconds = Since(t1);
     if (Ptr<HighwayWifiChannel> ch = DynamicCast<HighwayWifiChannel>(wifi.GetChannel()))
     {
         r.candidates = ch->GetCandidates();
         r.channelSignals = ch->GetSignals();
+        r.interferenceOnly = ch->GetInterferenceOnlySignals();
     }
     Simulator::Destroy();
     return true;
@@ -267,6 +275,9 @@ main(int argc, char* argv[])
     cmd.AddValue("txPower", "transmit power [dBm]", p.txPower);
     cmd.AddValue("rxSensitivity", "PHY RxSensitivity (for 20 MHz) [dBm]", p.rxSensitivity);
     cmd.AddValue("floor", "highway channel InterferenceFloor [dBm] (-1000: none)", p.floor);
+    cmd.AddValue("interferenceOnly",
+                 "highway channel InterferenceOnlyThreshold [dBm] (-1000: off)",
+                 p.interferenceOnly);
     cmd.AddValue("nakagami", "Nakagami fading on top of two-ray", p.nakagami);
     cmd.AddValue("pdr", "measure the packet delivery ratio by distance", p.pdr);
     cmd.AddValue("binWidth", "PDR distance bin [m]", p.binWidth);
@@ -300,8 +311,8 @@ main(int argc, char* argv[])
     std::cout << "radio-benchmark: density " << p.density << " veh/km/lane, road " << p.length
               << " m, " << results[0].nodes << " nodes, " << p.rate << " Hz, " << p.size << " B, "
               << p.seconds << " s simulated, tx " << p.txPower << " dBm, RxSensitivity "
-              << p.rxSensitivity << " dBm, floor " << p.floor << " dBm"
-              << (p.nakagami ? ", Nakagami" : "") << "\n";
+              << p.rxSensitivity << " dBm, floor " << p.floor << " dBm, interference only below "
+              << p.interferenceOnly << " dBm" << (p.nakagami ? ", Nakagami" : "") << "\n";
     std::cout << std::left << std::setw(34) << "";
     for (const auto& k : kinds)
     {
@@ -320,6 +331,11 @@ main(int argc, char* argv[])
     row("wall s per simulated s", [&](const Result& r) {
         std::ostringstream s;
         s << std::fixed << std::setprecision(4) << r.runSeconds / p.seconds;
+        return s.str();
+    });
+    row("CPU s per simulated s", [&](const Result& r) {
+        std::ostringstream s;
+        s << std::fixed << std::setprecision(4) << r.runCpuSeconds / p.seconds;
         return s.str();
     });
     row("set-up wall s", [](const Result& r) {
@@ -350,12 +366,13 @@ main(int argc, char* argv[])
                   << std::setprecision(1)
                   << static_cast<double>(h.candidates) / std::max<uint64_t>(h.sent, 1)
                   << " per broadcast, stock: " << h.nodes - 1 << "), " << h.channelSignals
-                  << " signals scheduled\n";
+                  << " signals scheduled (" << h.interferenceOnly << " as interference only)\n";
     }
     if (kinds.size() == 2)
     {
-        std::cout << "stock / highway wall-time ratio: " << std::setprecision(2)
-                  << results[0].runSeconds / results[1].runSeconds << "\n";
+        std::cout << "stock / highway ratio: wall " << std::setprecision(2)
+                  << results[0].runSeconds / results[1].runSeconds << ", CPU "
+                  << results[0].runCpuSeconds / results[1].runCpuSeconds << "\n";
     }
     if (p.pdr)
     {

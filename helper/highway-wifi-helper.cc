@@ -30,6 +30,7 @@ HighwayWifiHelper::HighwayWifiHelper()
       m_txPower(23.0),
       m_rxSensitivity(-101.0),
       m_floor(-1000.0),
+      m_interferenceOnly(-1000.0),
       m_antennaHeight(1.5),
       m_nakagami(false)
 {
@@ -83,6 +84,12 @@ HighwayWifiHelper::SetInterferenceFloor(double dbm)
 }
 
 void
+HighwayWifiHelper::SetInterferenceOnlyThreshold(double dbm)
+{
+    m_interferenceOnly = dbm;
+}
+
+void
 HighwayWifiHelper::SetAntennaHeight(double metres)
 {
     NS_ABORT_MSG_UNLESS(metres > 0, "HighwayWifiHelper: antenna height must be positive");
@@ -124,9 +131,10 @@ HighwayWifiHelper::CreateChannel()
     m_delay->SetAttribute("RoadLength", DoubleValue(m_length));
     if (m_kind == "stock")
     {
-        if (m_floor > -1000.0)
+        if (m_floor > -1000.0 || m_interferenceOnly > -1000.0)
         {
-            NS_LOG_WARN("HighwayWifiHelper: the stock channel has no interference floor");
+            NS_LOG_WARN("HighwayWifiHelper: the stock channel has no interference floor or "
+                        "interference-only threshold");
         }
         Ptr<YansWifiChannel> channel = CreateObject<YansWifiChannel>();
         channel->SetPropagationLossModel(m_loss);
@@ -139,6 +147,7 @@ HighwayWifiHelper::CreateChannel()
         channel->SetPropagationLossModel(m_loss);
         channel->SetPropagationDelayModel(m_delay);
         channel->SetAttribute("InterferenceFloor", DoubleValue(m_floor));
+        channel->SetAttribute("InterferenceOnlyThreshold", DoubleValue(m_interferenceOnly));
         m_channel = channel;
     }
 }

@@ -64,6 +64,13 @@ class HighwayWifiHelper
      */
     void SetInterferenceFloor(double dbm);
 
+    /**
+     * \param dbm the highway channel's InterferenceOnlyThreshold [dBm]: weaker signals only
+     * add interference, without preamble detection; at most -82 (ns-3's preamble detection
+     * threshold); -1000 (the default) is off. The stock channel has no such threshold.
+     */
+    void SetInterferenceOnlyThreshold(double dbm);
+
     /// \param metres antenna height above the node's z for the two-ray model (default 1.5)
     void SetAntennaHeight(double metres);
 
@@ -123,6 +130,7 @@ class HighwayWifiHelper
     double m_txPower;               //!< transmit power [dBm]
     double m_rxSensitivity;         //!< RxSensitivity [dBm]
     double m_floor;                 //!< interference floor [dBm]
+    double m_interferenceOnly;      //!< interference-only threshold [dBm]
     double m_antennaHeight;         //!< antenna height [m]
     bool m_nakagami;                //!< Nakagami fading
     ObjectFactory m_channelFactory; //!< highway channel attributes

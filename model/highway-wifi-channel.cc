@@ -60,6 +60,16 @@ HighwayWifiChannel::GetTypeId()
                           DoubleValue(-1000.0),
                           MakeDoubleAccessor(&HighwayWifiChannel::m_floor),
                           MakeDoubleChecker<double>())
+            .AddAttribute("InterferenceOnlyThreshold",
+                          "Signals whose receive power (after RxGain) is below this are only "
+                          "added to the receiver's interference, without preamble detection; "
+                          "at most the receivers' preamble detection threshold (ns-3's "
+                          "ThresholdPreambleDetectionModel MinimumRssi, -82 dBm), below which "
+                          "they could never be detected [dBm]; -1000: off, every signal goes "
+                          "through WifiPhy::StartReceivePreamble as with YansWifiChannel",
+                          DoubleValue(-1000.0),
+                          MakeDoubleAccessor(&HighwayWifiChannel::m_interferenceOnly),
+                          MakeDoubleChecker<double>())
             .AddAttribute("FadingMargin",
                           "When the loss has a random part, receivers whose deterministic power is "
                           "up to this much below their threshold are still evaluated [dB]",
@@ -97,6 +107,7 @@ HighwayWifiChannel::HighwayWifiChannel()
       m_margin(50.0),
       m_maxSpeed(70.0),
       m_floor(-1000.0),
+      m_interferenceOnly(-1000.0),
       m_fadingMargin(13.0),
       m_stale(true),
       m_minThresholdDbm(0.0),
@@ -108,6 +119,7 @@ HighwayWifiChannel::HighwayWifiChannel()
       m_transmissions(0),
       m_candidatePairs(0),
       m_signals(0),
+      m_interferenceSignals(0),
       m_refreshes(0)
 {
     NS_LOG_FUNCTION(this);
@@ -200,6 +212,12 @@ uint64_t
 HighwayWifiChannel::GetSignals() const
 {
     return m_signals;
+}
+
+uint64_t
+HighwayWifiChannel::GetInterferenceOnlySignals() const
+{
+    return m_interferenceSignals;
 }
 
 uint64_t
@@ -392,6 +410,17 @@ HighwayWifiChannel::Send(Ptr<HighwayWifiPhy> sender, Ptr<const WifiPpdu> ppdu, d
         uint32_t dstNode = device ? device->GetNode()->GetId() : 0xffffffff;
         ++m_signals;
         m_signalTrace(phy, ppdu, rxPowerDbm);
+        if (rxPowerDbm + rxGain < m_interferenceOnly)
+        {
+            ++m_interferenceSignals;
+            Simulator::ScheduleWithContext(dstNode,
+                                           delay,
+                                           &HighwayWifiChannel::ReceiveInterference,
+                                           phy,
+                                           ppdu,
+                                           rxPowerDbm);
+            continue;
+        }
         Simulator::ScheduleWithContext(dstNode,
                                        delay,
                                        &HighwayWifiChannel::Receive,
@@ -408,6 +437,15 @@ HighwayWifiChannel::Receive(Ptr<HighwayWifiPhy> phy, Ptr<const WifiPpdu> ppdu, d
     RxPowerWattPerChannelBand rxPowerW;
     rxPowerW.insert({std::make_pair(0, 0), DbmToW(rxPowerDbm + phy->GetRxGain())});
     phy->StartReceivePreamble(ppdu, rxPowerW, ppdu->GetTxDuration());
+}
+
+void
+HighwayWifiChannel::ReceiveInterference(Ptr<HighwayWifiPhy> phy,
+                                        Ptr<const WifiPpdu> ppdu,
+                                        double rxPowerDbm)
+{
+    NS_LOG_FUNCTION(phy << ppdu << rxPowerDbm);
+    phy->ReceiveInterference(ppdu, DbmToW(rxPowerDbm + phy->GetRxGain()));
 }
 
 } // namespace ns3

@@ -41,7 +41,9 @@ class WifiPpdu;
  * scheduled at all (stock schedules an event that returns at once). With a deterministic loss
  * the receptions are therefore identical to YansWifiChannel's: same frames, same PHYs, same
  * times, same random draws. InterferenceFloor additionally drops signals below a power that is
- * not worth tracking as interference; FadingMargin widens the candidate range when the loss has
+ * not worth tracking as interference; InterferenceOnlyThreshold hands signals the receiver
+ * cannot detect to its interference tracking without the preamble detection machinery (an
+ * approximation, off by default); FadingMargin widens the candidate range when the loss has
  * a random part (a fade up more than the margin above the deterministic power is then missed).
  */
 class HighwayWifiChannel : public Channel
@@ -100,6 +102,9 @@ class HighwayWifiChannel : public Channel
     /// \return signals scheduled for reception so far
     uint64_t GetSignals() const;
 
+    /// \return signals scheduled as interference only so far (included in GetSignals())
+    uint64_t GetInterferenceOnlySignals() const;
+
     /// \return index refreshes so far
     uint64_t GetRefreshes() const;
 
@@ -115,6 +120,16 @@ class HighwayWifiChannel : public Channel
      * \param rxPowerDbm the receive power before the receive gain [dBm]
      */
     static void Receive(Ptr<HighwayWifiPhy> phy, Ptr<const WifiPpdu> ppdu, double rxPowerDbm);
+
+    /**
+     * \brief Hands a signal the receiver cannot detect to its interference tracking only.
+     * \param phy the receiving PHY
+     * \param ppdu the PPDU
+     * \param rxPowerDbm the receive power before the receive gain [dBm]
+     */
+    static void ReceiveInterference(Ptr<HighwayWifiPhy> phy,
+                                    Ptr<const WifiPpdu> ppdu,
+                                    double rxPowerDbm);
 
     /// \brief Rebuilds the buckets from the mobility models if they may be stale.
     void RefreshIfStale();
@@ -150,6 +165,7 @@ class HighwayWifiChannel : public Channel
     double m_margin;                              //!< index margin [m]
     double m_maxSpeed;                            //!< speed bound [m/s]
     double m_floor;                               //!< interference floor [dBm]
+    double m_interferenceOnly;                    //!< interference-only threshold [dBm]
     double m_fadingMargin;                        //!< fading margin [dB]
     bool m_stale;                                 //!< index must be rebuilt
     Time m_refreshed;                             //!< time of the last refresh
@@ -162,6 +178,7 @@ class HighwayWifiChannel : public Channel
     uint64_t m_transmissions;                     //!< transmissions sent
     uint64_t m_candidatePairs;                    //!< candidate pairs evaluated
     uint64_t m_signals;                           //!< signals scheduled
+    uint64_t m_interferenceSignals;               //!< of which as interference only
     uint64_t m_refreshes;                         //!< index refreshes
 
     /// Fired for every signal scheduled: receiving PHY, PPDU, receive power before RxGain [dBm]

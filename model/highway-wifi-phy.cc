@@ -6,7 +6,9 @@
 
 #include "highway-wifi-channel.h"
 
+#include "ns3/interference-helper.h"
 #include "ns3/log.h"
+#include "ns3/wifi-ppdu.h"
 
 namespace ns3
 {
@@ -64,6 +66,21 @@ HighwayWifiPhy::StartTx(Ptr<const WifiPpdu> ppdu, const WifiTxVector& txVector)
     NS_ABORT_MSG_IF(!m_highwayChannel, "HighwayWifiPhy: no HighwayWifiChannel set");
     // The same power as YansWifiPhy::StartTx hands to its channel.
     m_highwayChannel->Send(this, ppdu, GetTxPowerForTransmission(ppdu) + GetTxGain());
+}
+
+} // namespace ns3
+
+namespace ns3
+{
+
+void
+HighwayWifiPhy::ReceiveInterference(Ptr<const WifiPpdu> ppdu, double rxPowerW)
+{
+    NS_LOG_FUNCTION(this << ppdu << rxPowerW);
+    // The dummy band of YANS, as YansWifiChannel::Receive builds it.
+    RxPowerWattPerChannelBand rxPowersW;
+    rxPowersW.insert({std::make_pair(0, 0), rxPowerW});
+    m_interference->Add(ppdu, ppdu->GetTxVector(), ppdu->GetTxDuration(), rxPowersW);
 }
 
 } // namespace ns3

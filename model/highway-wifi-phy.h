@@ -42,6 +42,18 @@ class HighwayWifiPhy : public YansWifiPhy
      */
     void SetHighwayChannel(Ptr<HighwayWifiChannel> channel);
 
+    /**
+     * \brief Accounts for a signal as interference only, without the preamble detection a
+     * signal handed to StartReceivePreamble goes through.
+     *
+     * For signals the receiver can never detect (below the preamble detection threshold): they
+     * still raise the noise of every reception they overlap, as in StartReceivePreamble, but
+     * cost no detection event, drop trace or CCA re-evaluation.
+     * \param ppdu the PPDU
+     * \param rxPowerW the receive power after RxGain [W]
+     */
+    void ReceiveInterference(Ptr<const WifiPpdu> ppdu, double rxPowerW);
+
   protected:
     void DoDispose() override;
 

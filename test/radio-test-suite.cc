@@ -77,6 +77,7 @@ struct Record
     uint64_t candidates = 0;                  //!< highway channel: candidate pairs
     uint64_t transmissions = 0;               //!< highway channel: transmissions
     uint64_t refreshes = 0;                   //!< highway channel: index refreshes
+    uint64_t interferenceOnly = 0;            //!< highway channel: interference-only signals
     double lastRxPowerDbm = NAN;              //!< signal of the last MonitorSnifferRx
     std::map<Mac48Address, uint32_t> nodeOf;  //!< MAC address -> node index
     std::vector<Ptr<MobilityModel>> mobility; //!< mobility per node index
@@ -156,13 +157,14 @@ OnSocketRx(Record* r, uint32_t node, Ptr<Socket> socket)
 /// A broadcast scenario on the periodic road, run on one channel kind.
 struct Scenario
 {
-    double length = 6000.0;    //!< road period [m]
-    uint32_t nodes = 60;       //!< nodes
-    double txPower = 10.0;     //!< transmit power [dBm]
-    double duration = 4.0;     //!< simulated time [s]
-    double floor = -1000.0;    //!< interference floor [dBm]
-    double indexMargin = 10.0; //!< highway channel IndexMargin [m]
-    double maxSpeed = 70.0;    //!< highway channel MaxSpeed [m/s]
+    double length = 6000.0;            //!< road period [m]
+    uint32_t nodes = 60;               //!< nodes
+    double txPower = 10.0;             //!< transmit power [dBm]
+    double duration = 4.0;             //!< simulated time [s]
+    double floor = -1000.0;            //!< interference floor [dBm]
+    double interferenceOnly = -1000.0; //!< highway channel InterferenceOnlyThreshold [dBm]
+    double indexMargin = 10.0;         //!< highway channel IndexMargin [m]
+    double maxSpeed = 70.0;            //!< highway channel MaxSpeed [m/s]
 
     /**
      * \param kind "stock" or "highway"
@@ -195,6 +197,7 @@ struct Scenario
         wifi.SetRoadLength(length);
         wifi.SetTxPower(txPower);
         wifi.SetInterferenceFloor(floor);
+        wifi.SetInterferenceOnlyThreshold(interferenceOnly);
         wifi.SetChannelAttribute("IndexMargin", DoubleValue(indexMargin));
         wifi.SetChannelAttribute("MaxSpeed", DoubleValue(maxSpeed));
         NetDeviceContainer devices = wifi.Install(nodes);
@@ -241,6 +244,7 @@ struct Scenario
             r.candidates = ch->GetCandidates();
             r.transmissions = ch->GetTransmissions();
             r.refreshes = ch->GetRefreshes();
+            r.interferenceOnly = ch->GetInterferenceOnlySignals();
         }
         Simulator::Destroy();
         return r;
@@ -493,6 +497,41 @@ class InterferenceFloorTestCase : public TestCase
 
 /**
  * \ingroup intent-sharing-tests
+ * \brief Undetectable signals as interference only: the same frames decoded, for less work.
+ */
+class InterferenceOnlyTestCase : public TestCase
+{
+  public:
+    InterferenceOnlyTestCase()
+        : TestCase("InterferenceOnlyThreshold at the preamble detection threshold: nearly the "
+                   "same receptions, without the detection of undetectable signals")
+    {
+    }
+
+  private:
+    void DoRun() override
+    {
+        Scenario s;
+        Record full = s.Run("highway");
+        s.interferenceOnly = -82.0;
+        Record fast = s.Run("highway");
+        NS_TEST_ASSERT_MSG_EQ(full.interferenceOnly, 0u, "off by default");
+        NS_TEST_ASSERT_MSG_GT(fast.interferenceOnly,
+                              fast.socketRx,
+                              "few signals took the interference-only path");
+        // Every signal the full path tracks is still there as interference; only detection
+        // bookkeeping differs, so receptions agree to within a few in a thousand.
+        double ratio = static_cast<double>(fast.socketRx) / std::max<uint64_t>(full.socketRx, 1);
+        NS_TEST_ASSERT_MSG_EQ_TOL(ratio, 1.0, 0.005, "receptions changed");
+        // Undetectable signals no longer end in a PHY drop.
+        NS_TEST_ASSERT_MSG_LT(fast.drops + fast.interferenceOnly / 2,
+                              full.drops,
+                              "drops did not fall by the interference-only signals");
+    }
+};
+
+/**
+ * \ingroup intent-sharing-tests
  * \brief Radio suite.
  */
 class RadioTestSuite : public TestSuite
@@ -505,6 +544,7 @@ class RadioTestSuite : public TestSuite
         AddTestCase(new SeamReceptionTestCase, TestCase::QUICK);
         AddTestCase(new ChannelIdentityTestCase, TestCase::QUICK);
         AddTestCase(new InterferenceFloorTestCase, TestCase::QUICK);
+        AddTestCase(new InterferenceOnlyTestCase, TestCase::QUICK);
     }
 };
 
