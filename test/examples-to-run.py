@@ -14,6 +14,7 @@ cpp_examples = [
     ("traffic-benchmark --seconds=10", "True", "False"),
     ("prediction-benchmark --seconds=5 --warmup=5", "True", "False"),
     ("prediction-error --warmup=10 --samples=2 --egoStride=50", "True", "False"),
+    ("radio-benchmark --density=2 --length=3000 --seconds=2 --channel=both --pdr=1", "True", "False"),
 ]
 
 # A list of Python examples to run in order to ensure that they remain
