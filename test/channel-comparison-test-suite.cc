@@ -41,7 +41,7 @@ struct Outcomes
  * triggered after the warm-up.
  * \param predictor predictor name
  * \param channel ideal or wave
- * \param loss ideal channel: loss probability
+ * \param loss ideal channel: probability that an Intent is lost
  * \param length road length [m]
  * \param warmup warm-up [s]
  * \param duration measured time [s]
@@ -68,6 +68,7 @@ RunRoad(const std::string& predictor,
     MscmHelper mscm;
     mscm.SetChannel(channel);
     mscm.SetIdealChannelAttribute("LossProbability", DoubleValue(loss));
+    mscm.SetIdealChannelAttribute("LossIntentsOnly", BooleanValue(true));
     mscm.AssignStreams(mscm.Install(c, nodes), 10);
     traffic->Start();
     Simulator::Stop(Seconds(warmup + duration));
@@ -128,7 +129,7 @@ class ChannelComparisonTestCase : public TestCase
                                       std::make_pair("intent/wave", intentWave),
                                       std::make_pair("baseline/ideal", baseline),
                                       std::make_pair("intent-v2x/ideal", v2x),
-                                      std::make_pair("intent-v2x/ideal 97% loss", v2xLossy)})
+                                      std::make_pair("intent-v2x/ideal 97% of Intents lost", v2xLossy)})
         {
             os << name << ": " << o.successful << " ok, " << o.negotiation << " neg, "
                << o.execution << " exec, failed " << o.Failed() << "; ";

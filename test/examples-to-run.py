@@ -16,6 +16,7 @@ cpp_examples = [
     ("prediction-benchmark --seconds=5 --warmup=5", "True", "False"),
     ("prediction-error --warmup=10 --samples=2 --egoStride=50", "True", "False"),
     ("intent-v2x-benchmark --density=15 --seconds=6 --warmup=5 --sampleEvery=50", "True", "False"),
+    ("radio-benchmark --density=2 --length=3000 --seconds=2 --channel=both --pdr=1", "True", "False"),
 ]
 
 # A list of Python examples to run in order to ensure that they remain
