@@ -241,8 +241,18 @@ main(int argc, char* argv[])
     }
     const uint32_t total = ok + failedNegotiation + failedExecution;
     const uint32_t failed = failedNegotiation + failedExecution;
+    // What the predictor and the trigger may know (CoordinationController attributes).
+    std::string knowledge;
+    for (const char* name :
+         {"Neighbours", "NeighbourModel", "WindowBehind", "WindowEdge", "WindowRear"})
+    {
+        StringValue value;
+        coordination->GetAttribute(name, value);
+        knowledge += std::string(knowledge.empty() ? "" : ", ") + name + " " + value.Get();
+    }
     std::cout << "predictor " << coordination->GetPredictorName() << ", benefit " << p.benefit
               << ", directions " << p.directions << ", dPred " << p.dPred << " m\n"
+              << "knowledge: " << knowledge << "\n"
               << "coordinations: " << total << " (" << coordination->GetActive().size()
               << " still active at the end, not counted)\n"
               << "successful per vehicle-hour: " << ok / vehicleHours << "\n"
