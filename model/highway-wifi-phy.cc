@@ -8,6 +8,8 @@
 
 #include "ns3/interference-helper.h"
 #include "ns3/log.h"
+#include "ns3/simulator.h"
+#include "ns3/wifi-phy-state-helper.h"
 #include "ns3/wifi-ppdu.h"
 
 namespace ns3
@@ -80,7 +82,15 @@ HighwayWifiPhy::ReceiveInterference(Ptr<const WifiPpdu> ppdu, double rxPowerW)
     // The dummy band of YANS, as YansWifiChannel::Receive builds it.
     RxPowerWattPerChannelBand rxPowersW;
     rxPowersW.insert({std::make_pair(0, 0), rxPowerW});
-    m_interference->Add(ppdu, ppdu->GetTxVector(), ppdu->GetTxDuration(), rxPowersW);
+    Time duration = ppdu->GetTxDuration();
+    m_interference->Add(ppdu, ppdu->GetTxVector(), duration, rxPowersW);
+    // What a failed preamble detection does (PhyEntity::DropPreambleEvent): a signal that
+    // outlasts the current busy period may hold the medium busy (the CCA threshold for a PPDU
+    // is the CCA sensitivity); without it the MAC would see an idle medium earlier than stock.
+    if (!IsStateSleep() && !IsStateOff() && duration > m_state->GetDelayUntilIdle())
+    {
+        SwitchMaybeToCcaBusy(ppdu);
+    }
 }
 
 } // namespace ns3

@@ -47,8 +47,9 @@ class HighwayWifiPhy : public YansWifiPhy
      * signal handed to StartReceivePreamble goes through.
      *
      * For signals the receiver can never detect (below the preamble detection threshold): they
-     * still raise the noise of every reception they overlap, as in StartReceivePreamble, but
-     * cost no detection event, drop trace or CCA re-evaluation.
+     * still raise the noise of every reception they overlap and, when they outlast the current
+     * busy period, get the CCA check a failed detection gets, as in StartReceivePreamble, but
+     * cost no detection event and no drop trace.
      * \param ppdu the PPDU
      * \param rxPowerW the receive power after RxGain [W]
      */
