@@ -26,6 +26,7 @@
 #include "ns3/wifi-phy.h"
 
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <iomanip>
 #include <iostream>
@@ -44,20 +45,20 @@ const uint16_t PROTOCOL = 0x88b5;
 /// Program options.
 struct Parameters
 {
-    double density = 25.0;             //!< vehicles per km per lane
-    double length = 5000.0;            //!< road length [m]
-    double rate = 1.0;                 //!< broadcasts per second per vehicle
-    uint32_t size = 200;               //!< payload bytes
-    double seconds = 10.0;             //!< simulated seconds
-    std::string channel = "both";      //!< stock, highway or both
-    double txPower = 23.0;             //!< transmit power [dBm]
-    double rxSensitivity = -101.0;     //!< RxSensitivity [dBm]
-    double floor = -1000.0;            //!< InterferenceFloor [dBm]
-    double interferenceOnly = -1000.0; //!< InterferenceOnlyThreshold [dBm]
-    bool nakagami = false;             //!< Nakagami fading
-    bool pdr = false;                  //!< packet delivery ratio by distance
-    double binWidth = 100.0;           //!< PDR bin width [m]
-    double maxDistance = 1000.0;       //!< PDR up to this distance [m]
+    double density = 25.0;         //!< vehicles per km per lane
+    double length = 5000.0;        //!< road length [m]
+    double rate = 1.0;             //!< broadcasts per second per vehicle
+    uint32_t size = 200;           //!< payload bytes
+    double seconds = 10.0;         //!< simulated seconds
+    std::string channel = "both";  //!< stock, highway or both
+    double txPower = 23.0;         //!< transmit power [dBm]
+    double rxSensitivity = -101.0; //!< RxSensitivity [dBm]
+    double floor = -1000.0;        //!< InterferenceFloor [dBm]
+    double interferenceOnly = NAN; //!< InterferenceOnlyThreshold [dBm], NaN: the helper's
+    bool nakagami = false;         //!< Nakagami fading
+    bool pdr = false;              //!< packet delivery ratio by distance
+    double binWidth = 100.0;       //!< PDR bin width [m]
+    double maxDistance = 1000.0;   //!< PDR up to this distance [m]
 
     /// \return an error message, empty if the parameters are valid
     std::string Validate() const
@@ -86,19 +87,20 @@ struct Parameters
 /// What one run measured.
 struct Result
 {
-    uint32_t nodes = 0;              //!< vehicles
-    double setupSeconds = 0;         //!< wall time to build the scenario
-    double runSeconds = 0;           //!< wall time of Simulator::Run
-    double runCpuSeconds = 0;        //!< CPU time of Simulator::Run
-    uint64_t sent = 0;               //!< broadcasts sent by sockets
-    uint64_t phyRxEnd = 0;           //!< frames decoded by PHYs
-    uint64_t phyRxDrop = 0;          //!< signals dropped by PHYs (all reasons)
-    uint64_t received = 0;           //!< packets received by sockets
-    uint64_t candidates = 0;         //!< highway channel: candidate pairs evaluated
-    uint64_t channelSignals = 0;     //!< highway channel: signals scheduled
-    uint64_t interferenceOnly = 0;   //!< highway channel: of which as interference only
-    std::vector<uint64_t> eligible;  //!< PDR: pairs per distance bin at send time
-    std::vector<uint64_t> delivered; //!< PDR: receptions per distance bin
+    uint32_t nodes = 0;               //!< vehicles
+    double setupSeconds = 0;          //!< wall time to build the scenario
+    double runSeconds = 0;            //!< wall time of Simulator::Run
+    double runCpuSeconds = 0;         //!< CPU time of Simulator::Run
+    uint64_t sent = 0;                //!< broadcasts sent by sockets
+    uint64_t phyRxEnd = 0;            //!< frames decoded by PHYs
+    uint64_t phyRxDrop = 0;           //!< signals dropped by PHYs (all reasons)
+    uint64_t received = 0;            //!< packets received by sockets
+    uint64_t candidates = 0;          //!< highway channel: candidate pairs evaluated
+    uint64_t channelSignals = 0;      //!< highway channel: signals scheduled
+    uint64_t interferenceOnly = 0;    //!< highway channel: of which as interference only
+    double interferenceOnlyDbm = NAN; //!< highway channel: its InterferenceOnlyThreshold
+    std::vector<uint64_t> eligible;   //!< PDR: pairs per distance bin at send time
+    std::vector<uint64_t> delivered;  //!< PDR: receptions per distance bin
 };
 
 /// Per-run state the callbacks reach.
@@ -205,7 +207,10 @@ RunOne(const Parameters& p, const std::string& kind, Result& r)
     wifi.SetTxPower(p.txPower);
     wifi.SetRxSensitivity(p.rxSensitivity);
     wifi.SetInterferenceFloor(p.floor);
-    wifi.SetInterferenceOnlyThreshold(p.interferenceOnly);
+    if (!std::isnan(p.interferenceOnly))
+    {
+        wifi.SetInterferenceOnlyThreshold(p.interferenceOnly);
+    }
     wifi.SetNakagami(p.nakagami);
     NetDeviceContainer devices = wifi.Install(nodes);
     wifi.AssignStreams(devices, 1000);
@@ -254,6 +259,9 @@ RunOne(const Parameters& p, const std::string& kind, Result& r)
         r.candidates = ch->GetCandidates();
         r.channelSignals = ch->GetSignals();
         r.interferenceOnly = ch->GetInterferenceOnlySignals();
+        DoubleValue threshold;
+        ch->GetAttribute("InterferenceOnlyThreshold", threshold);
+        r.interferenceOnlyDbm = threshold.Get();
     }
     Simulator::Destroy();
     return true;
@@ -276,7 +284,8 @@ main(int argc, char* argv[])
     cmd.AddValue("rxSensitivity", "PHY RxSensitivity (for 20 MHz) [dBm]", p.rxSensitivity);
     cmd.AddValue("floor", "highway channel InterferenceFloor [dBm] (-1000: none)", p.floor);
     cmd.AddValue("interferenceOnly",
-                 "highway channel InterferenceOnlyThreshold [dBm] (-1000: off)",
+                 "highway channel InterferenceOnlyThreshold [dBm] (-1000: off; default: the "
+                 "helper's, the preamble detection threshold)",
                  p.interferenceOnly);
     cmd.AddValue("nakagami", "Nakagami fading on top of two-ray", p.nakagami);
     cmd.AddValue("pdr", "measure the packet delivery ratio by distance", p.pdr);
@@ -312,7 +321,8 @@ main(int argc, char* argv[])
               << " m, " << results[0].nodes << " nodes, " << p.rate << " Hz, " << p.size << " B, "
               << p.seconds << " s simulated, tx " << p.txPower << " dBm, RxSensitivity "
               << p.rxSensitivity << " dBm, floor " << p.floor << " dBm, interference only below "
-              << p.interferenceOnly << " dBm" << (p.nakagami ? ", Nakagami" : "") << "\n";
+              << results.back().interferenceOnlyDbm << " dBm (highway)"
+              << (p.nakagami ? ", Nakagami" : "") << "\n";
     std::cout << std::left << std::setw(34) << "";
     for (const auto& k : kinds)
     {

@@ -13,11 +13,15 @@
 #include "ns3/periodic-propagation-loss-model.h"
 #include "ns3/pointer.h"
 #include "ns3/propagation-loss-model.h"
+#include "ns3/threshold-preamble-detection-model.h"
 #include "ns3/uinteger.h"
 #include "ns3/wave-mac-helper.h"
 #include "ns3/wifi-80211p-helper.h"
 #include "ns3/yans-wifi-channel.h"
 #include "ns3/yans-wifi-helper.h"
+
+#include <cmath>
+#include <limits>
 
 namespace ns3
 {
@@ -30,7 +34,7 @@ HighwayWifiHelper::HighwayWifiHelper()
       m_txPower(23.0),
       m_rxSensitivity(-101.0),
       m_floor(-1000.0),
-      m_interferenceOnly(-1000.0),
+      m_interferenceOnly(std::numeric_limits<double>::quiet_NaN()),
       m_antennaHeight(1.5),
       m_nakagami(false)
 {
@@ -147,7 +151,18 @@ HighwayWifiHelper::CreateChannel()
         channel->SetPropagationLossModel(m_loss);
         channel->SetPropagationDelayModel(m_delay);
         channel->SetAttribute("InterferenceFloor", DoubleValue(m_floor));
-        channel->SetAttribute("InterferenceOnlyThreshold", DoubleValue(m_interferenceOnly));
+        double interferenceOnly = m_interferenceOnly;
+        if (std::isnan(interferenceOnly))
+        {
+            // The receivers' preamble detection threshold, as configured (the PHYs get a
+            // ThresholdPreambleDetectionModel built from the same defaults): weaker signals can
+            // never be detected.
+            DoubleValue minimumRssi;
+            CreateObject<ThresholdPreambleDetectionModel>()->GetAttribute("MinimumRssi",
+                                                                          minimumRssi);
+            interferenceOnly = minimumRssi.Get();
+        }
+        channel->SetAttribute("InterferenceOnlyThreshold", DoubleValue(interferenceOnly));
         m_channel = channel;
     }
 }

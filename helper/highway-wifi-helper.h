@@ -26,8 +26,9 @@ namespace ns3
  * ground at 5.9 GHz on the minimum image, optional Nakagami fading; PeriodicPropagationDelayModel):
  * "stock" connects YansWifiPhy devices to ns-3's YansWifiChannel (every transmission visits
  * every PHY), "highway" connects HighwayWifiPhy devices to a HighwayWifiChannel (only the PHYs
- * in range, with the InterferenceFloor). With the floor off (its default) both give the same
- * receptions. All devices installed by one helper share one channel.
+ * in range; signals below the preamble detection threshold as interference only). With the
+ * floor and the interference-only threshold off both give the same receptions. All devices
+ * installed by one helper share one channel.
  */
 class HighwayWifiHelper
 {
@@ -66,8 +67,10 @@ class HighwayWifiHelper
 
     /**
      * \param dbm the highway channel's InterferenceOnlyThreshold [dBm]: weaker signals only
-     * add interference, without preamble detection; at most -82 (ns-3's preamble detection
-     * threshold); -1000 (the default) is off. The stock channel has no such threshold.
+     * add interference, without preamble detection; keep it at most the preamble detection
+     * threshold. Default: the MinimumRssi of ThresholdPreambleDetectionModel as configured
+     * (-82 dBm unless changed), below which no signal can be detected; -1000 is off (every
+     * signal through StartReceivePreamble, as the stock channel, which has no threshold).
      */
     void SetInterferenceOnlyThreshold(double dbm);
 

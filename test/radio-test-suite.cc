@@ -380,6 +380,14 @@ class SeamReceptionTestCase : public TestCase
             wifi.SetRoadLength(L);
             NetDeviceContainer devices = wifi.Install(nodes);
             wifi.AssignStreams(devices, 0);
+            if (Ptr<HighwayWifiChannel> ch = DynamicCast<HighwayWifiChannel>(wifi.GetChannel()))
+            {
+                DoubleValue threshold;
+                ch->GetAttribute("InterferenceOnlyThreshold", threshold);
+                NS_TEST_ASSERT_MSG_EQ(threshold.Get(),
+                                      -82.0,
+                                      "the helper's default is the preamble detection threshold");
+            }
             PacketSocketHelper sockets;
             sockets.Install(nodes);
             for (uint32_t i = 0; i < 2; ++i)
