@@ -528,7 +528,8 @@ class InterferenceOnlyTestCase : public TestCase
                               fast.socketRx,
                               "few signals took the interference-only path");
         // Every signal the full path tracks is still there as interference; only detection
-        // bookkeeping differs, so receptions agree to within one in a thousand (equal in this scenario).
+        // bookkeeping differs, so receptions agree to within one in a thousand (equal in this
+        // scenario).
         double ratio = static_cast<double>(fast.socketRx) / std::max<uint64_t>(full.socketRx, 1);
         NS_TEST_ASSERT_MSG_EQ_TOL(ratio, 1.0, 0.001, "receptions changed");
         // Undetectable signals no longer end in a PHY drop.
