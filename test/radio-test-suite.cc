@@ -380,6 +380,14 @@ class SeamReceptionTestCase : public TestCase
             wifi.SetRoadLength(L);
             NetDeviceContainer devices = wifi.Install(nodes);
             wifi.AssignStreams(devices, 0);
+            if (Ptr<HighwayWifiChannel> ch = DynamicCast<HighwayWifiChannel>(wifi.GetChannel()))
+            {
+                DoubleValue threshold;
+                ch->GetAttribute("InterferenceOnlyThreshold", threshold);
+                NS_TEST_ASSERT_MSG_EQ(threshold.Get(),
+                                      -82.0,
+                                      "the helper's default is the preamble detection threshold");
+            }
             PacketSocketHelper sockets;
             sockets.Install(nodes);
             for (uint32_t i = 0; i < 2; ++i)
@@ -520,9 +528,10 @@ class InterferenceOnlyTestCase : public TestCase
                               fast.socketRx,
                               "few signals took the interference-only path");
         // Every signal the full path tracks is still there as interference; only detection
-        // bookkeeping differs, so receptions agree to within a few in a thousand.
+        // bookkeeping differs, so receptions agree to within one in a thousand (equal in this
+        // scenario).
         double ratio = static_cast<double>(fast.socketRx) / std::max<uint64_t>(full.socketRx, 1);
-        NS_TEST_ASSERT_MSG_EQ_TOL(ratio, 1.0, 0.005, "receptions changed");
+        NS_TEST_ASSERT_MSG_EQ_TOL(ratio, 1.0, 0.001, "receptions changed");
         // Undetectable signals no longer end in a PHY drop.
         NS_TEST_ASSERT_MSG_LT(fast.drops + fast.interferenceOnly / 2,
                               full.drops,
