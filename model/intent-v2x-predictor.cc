@@ -4,6 +4,7 @@
 
 #include "intent-v2x-predictor.h"
 
+#include "mobil-model.h"
 #include "received-intent.h"
 
 #include <algorithm>
@@ -208,7 +209,14 @@ IntentV2xPredictor::SnapLanes(uint32_t idFrom, uint32_t idBelow)
     for (uint32_t i = 0; i < m_window.GetN(); ++i)
     {
         const uint32_t id = m_window.GetId(i);
-        if (m_follow[i] && id >= idFrom && id < idBelow && m_snapLane[i] != m_window.GetLane(i))
+        if (!m_follow[i] || id < idFrom || id >= idBelow || m_snapLane[i] == m_window.GetLane(i))
+        {
+            continue;
+        }
+        // An Intent's lane change was planned on what its sender knew then; a driver does not
+        // change into a gap that is not there, so it waits until the traffic's own safety
+        // criterion holds in the ego's view.
+        if (MobilModel::Evaluate(m_window, m_stepper, i, m_snapLane[i]).safe)
         {
             m_window.MoveToLane(i, m_snapLane[i]);
         }

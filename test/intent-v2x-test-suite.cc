@@ -758,6 +758,65 @@ class V2xStaleIntentTestCase : public TestCase
 
 /**
  * \ingroup intent-sharing-tests
+ * \brief A planned lane change of a heard vehicle into an unsafe gap waits until it is safe.
+ */
+class V2xUnsafeLaneChangeTestCase : public TestCase
+{
+  public:
+    V2xUnsafeLaneChangeTestCase()
+        : TestCase("intent-v2x: a heard vehicle's planned lane change is taken only when the "
+                   "traffic's safety criterion holds in the ego's view")
+    {
+    }
+
+  private:
+    void DoRun() override
+    {
+        for (double ahead : {2.0, 60.0})
+        {
+            // The ego in lane 1; a car in lane 0 `ahead` metres in front announces a change to
+            // lane 1 at 1 s (planned on what it knew: the ego elsewhere).
+            TrafficState st = MakeWorld(true);
+            uint32_t ego = AddVehicle(st, 1, 1000.0, 25.0, 25.0);
+            uint32_t car = AddVehicle(st, 0, 1000.0 + ahead, 25.0, 25.0);
+            auto pts = ConstantAcceleration(0.0, 1000.0 + ahead, 25.0, 0.0, 0.5, 11, 0);
+            for (uint32_t k = 2; k < pts.size(); ++k)
+            {
+                pts[k].lane = 1;
+            }
+            IntentStore store;
+            store.Add(ReceivedIntent::Create(MakeIntent(st.GetId(car), 0.0, 5.0, pts),
+                                             st.GetRoad(),
+                                             st.GetTypes()),
+                      0.0);
+            TrafficStepper stepper;
+            IntentV2xPredictor v2x(stepper);
+            v2x.SetStore(&store);
+            PredictedScene scene;
+            v2x.Predict(st, ego, 5.0, scene);
+            const Trajectory* c = Find(scene, st.GetId(car));
+            const Trajectory* e = Find(scene, st.GetId(ego));
+            if (!c || !e || c->GetN() < 51 || e->GetN() < 51)
+            {
+                NS_TEST_ASSERT_MSG_EQ(false, true, "predicted");
+                continue;
+            }
+            if (ahead < 10.0)
+            {
+                NS_TEST_ASSERT_MSG_EQ(c->GetPoint(30).lane, 0u, "alongside: it waits");
+                NS_TEST_ASSERT_MSG_GT(e->GetPoint(50).v, 24.0, "and the ego does not brake");
+            }
+            else
+            {
+                NS_TEST_ASSERT_MSG_EQ(c->GetPoint(9).lane, 0u, "before its planned change");
+                NS_TEST_ASSERT_MSG_EQ(c->GetPoint(10).lane, 1u, "60 m ahead: it changes at 1 s");
+            }
+        }
+    }
+};
+
+/**
+ * \ingroup intent-sharing-tests
  * \brief The planned trajectory: a straight line alone, braking behind a braking leader.
  */
 class V2xPlanTestCase : public TestCase
@@ -849,6 +908,7 @@ class IntentV2xTestSuite : public TestSuite
         AddTestCase(new V2xSameStepTestCase, TestCase::QUICK);
         AddTestCase(new V2xNoIntentsTestCase, TestCase::QUICK);
         AddTestCase(new V2xStaleIntentTestCase, TestCase::QUICK);
+        AddTestCase(new V2xUnsafeLaneChangeTestCase, TestCase::QUICK);
         AddTestCase(new V2xPlanTestCase, TestCase::QUICK);
     }
 };
