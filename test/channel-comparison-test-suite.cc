@@ -125,11 +125,12 @@ class ChannelComparisonTestCase : public TestCase
         const Outcomes v2xLossy =
             RunRoad("intent-v2x", "ideal", 0.97, m_length, warmup, m_duration);
         std::ostringstream os;
-        for (const auto& [name, o] : {std::make_pair("intent/ideal", intentIdeal),
-                                      std::make_pair("intent/wave", intentWave),
-                                      std::make_pair("baseline/ideal", baseline),
-                                      std::make_pair("intent-v2x/ideal", v2x),
-                                      std::make_pair("intent-v2x/ideal 97% of Intents lost", v2xLossy)})
+        for (const auto& [name, o] :
+             {std::make_pair("intent/ideal", intentIdeal),
+              std::make_pair("intent/wave", intentWave),
+              std::make_pair("baseline/ideal", baseline),
+              std::make_pair("intent-v2x/ideal", v2x),
+              std::make_pair("intent-v2x/ideal 97% of Intents lost", v2xLossy)})
         {
             os << name << ": " << o.successful << " ok, " << o.negotiation << " neg, "
                << o.execution << " exec, failed " << o.Failed() << "; ";
