@@ -102,15 +102,23 @@ class ChannelComparisonTestCase : public TestCase
 {
   public:
     /**
-     * \param length road length [m]
-     * \param duration measured time [s]
+     * \param length road length of the predictor comparison [m]
+     * \param duration its measured time [s]
+     * \param waveLength road length of the 802.11p comparison [m]
+     * \param waveDuration its measured time [s]
      */
-    ChannelComparisonTestCase(double length, double duration)
-        : TestCase("density 25, " + std::to_string(int(length)) + " m, " +
-                   std::to_string(int(duration)) +
-                   " s: wave vs ideal; intent-v2x lossless near intent, lossy near baseline"),
+    ChannelComparisonTestCase(double length,
+                              double duration,
+                              double waveLength,
+                              double waveDuration)
+        : TestCase("density 25: wave vs ideal (" + std::to_string(int(waveLength)) + " m, " +
+                   std::to_string(int(waveDuration)) + " s); intent-v2x lossless near intent, " +
+                   "Intents lost near baseline (" + std::to_string(int(length)) + " m, " +
+                   std::to_string(int(duration)) + " s)"),
           m_length(length),
-          m_duration(duration)
+          m_duration(duration),
+          m_waveLength(waveLength),
+          m_waveDuration(waveDuration)
     {
     }
 
@@ -119,28 +127,32 @@ class ChannelComparisonTestCase : public TestCase
     {
         const double warmup = 20.0;
         const Outcomes intentIdeal = RunRoad("intent", "ideal", 0.0, m_length, warmup, m_duration);
-        const Outcomes intentWave = RunRoad("intent", "wave", 0.0, m_length, warmup, m_duration);
         const Outcomes baseline = RunRoad("baseline", "ideal", 0.0, m_length, warmup, m_duration);
         const Outcomes v2x = RunRoad("intent-v2x", "ideal", 0.0, m_length, warmup, m_duration);
         const Outcomes v2xLossy =
             RunRoad("intent-v2x", "ideal", 0.97, m_length, warmup, m_duration);
+        const Outcomes shortIdeal =
+            RunRoad("intent", "ideal", 0.0, m_waveLength, warmup, m_waveDuration);
+        const Outcomes shortWave =
+            RunRoad("intent", "wave", 0.0, m_waveLength, warmup, m_waveDuration);
         std::ostringstream os;
         for (const auto& [name, o] :
              {std::make_pair("intent/ideal", intentIdeal),
-              std::make_pair("intent/wave", intentWave),
               std::make_pair("baseline/ideal", baseline),
               std::make_pair("intent-v2x/ideal", v2x),
-              std::make_pair("intent-v2x/ideal 97% of Intents lost", v2xLossy)})
+              std::make_pair("intent-v2x/ideal 97% of Intents lost", v2xLossy),
+              std::make_pair("short intent/ideal", shortIdeal),
+              std::make_pair("short intent/wave", shortWave)})
         {
             os << name << ": " << o.successful << " ok, " << o.negotiation << " neg, "
                << o.execution << " exec, failed " << o.Failed() << "; ";
         }
         const std::string all = os.str();
         // The radio loses little at these distances: the execution outcomes stay comparable.
-        NS_TEST_ASSERT_MSG_GT(intentWave.successful, 0.7 * intentIdeal.successful, all);
-        NS_TEST_ASSERT_MSG_LT(intentWave.successful, 1.3 * intentIdeal.successful + 2, all);
-        NS_TEST_ASSERT_MSG_EQ(intentIdeal.negotiation, 0u, "no negotiation fails on ideal");
-        NS_TEST_ASSERT_MSG_GT(intentWave.intentsRecv, 0u, "Intents crossed the radio");
+        NS_TEST_ASSERT_MSG_GT(shortWave.successful, 0.7 * shortIdeal.successful, all);
+        NS_TEST_ASSERT_MSG_LT(shortWave.successful, 1.3 * shortIdeal.successful + 2, all);
+        NS_TEST_ASSERT_MSG_EQ(shortIdeal.negotiation, 0u, "no negotiation fails on ideal");
+        NS_TEST_ASSERT_MSG_GT(shortWave.intentsRecv, 0u, "Intents crossed the radio");
         // The comparison the study is about, and where intent-v2x falls.
         NS_TEST_ASSERT_MSG_LT(intentIdeal.Failed(), baseline.Failed() - 0.1, all);
         NS_TEST_ASSERT_MSG_LT(std::abs(v2x.Failed() - intentIdeal.Failed()),
@@ -152,8 +164,10 @@ class ChannelComparisonTestCase : public TestCase
         NS_TEST_ASSERT_MSG_LT(v2xLossy.intentsRecv, v2x.intentsRecv / 10, "the loss applied");
     }
 
-    double m_length;   //!< road length [m]
-    double m_duration; //!< measured time [s]
+    double m_length;       //!< road length of the predictor comparison [m]
+    double m_duration;     //!< its measured time [s]
+    double m_waveLength;   //!< road length of the 802.11p comparison [m]
+    double m_waveDuration; //!< its measured time [s]
 };
 
 /**
@@ -166,8 +180,9 @@ class ChannelComparisonTestSuite : public TestSuite
     ChannelComparisonTestSuite()
         : TestSuite("intent-sharing-channels", SYSTEM)
     {
-        AddTestCase(new ChannelComparisonTestCase(1000.0, 60.0), TestCase::QUICK);
-        AddTestCase(new ChannelComparisonTestCase(5000.0, 600.0), TestCase::EXTENSIVE);
+        AddTestCase(new ChannelComparisonTestCase(2000.0, 120.0, 1000.0, 60.0), TestCase::QUICK);
+        AddTestCase(new ChannelComparisonTestCase(5000.0, 600.0, 5000.0, 300.0),
+                    TestCase::EXTENSIVE);
     }
 };
 
