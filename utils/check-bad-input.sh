@@ -41,7 +41,7 @@ done <<'EOF'
 --truckShare=0.9|--truckShare=0.9 does not fit
 --dPred=2000|--dPred must be within (0, 1000)
 --scenario=somewhere|unknown --scenario
---channel=wave|not available in this build
+--channel=radio|unknown --channel=radio
 --pcap=trace|needs --channel=wave
 --quiet=maybe|--quiet=maybe
 --RngRun=3x|--RngRun=3x: not a non-negative integer
