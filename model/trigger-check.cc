@@ -25,8 +25,9 @@ TriggerCheck::Validate(const LaneChangeTrigger::Config& trigger, const Config& c
     std::ostringstream os;
     if (config.horizon + 1e-9 < trigger.window)
     {
-        os << "the prediction horizon (ns3::CoordinationController::Horizon = " << config.horizon
-           << " s) must cover the trigger window (TriggerWindow = " << trigger.window << " s)";
+        os << "ns3::CoordinationController::Horizon (" << config.horizon
+           << " s) must be at least ns3::CoordinationController::TriggerWindow (" << trigger.window
+           << " s): allowed range [" << trigger.window << " s, +inf)";
     }
     else if (!(config.checkInterval > 0.0))
     {
