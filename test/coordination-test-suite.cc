@@ -163,6 +163,61 @@ class CoordinationOutcomeTestCase : public TestCase
 
 /**
  * \ingroup intent-sharing-tests
+ * \brief The pre-filter only skips work: on a fixed scene the coordinations are the same with
+ * it and without it.
+ */
+class CoordinationPrefilterTestCase : public TestCase
+{
+  public:
+    CoordinationPrefilterTestCase()
+        : TestCase("pre-filter on and off: identical coordinations on a fixed scene")
+    {
+    }
+
+  private:
+    /// \param prefilter the Prefilter attribute \param checks output: predictions made
+    /// \return the ended coordinations after 20 s
+    std::vector<CoordinationRecord> Run(bool prefilter, uint64_t& predictions)
+    {
+        CoordinationScenario w;
+        w.controller->SetAttribute("Prefilter", BooleanValue(prefilter));
+        w.controller->SetAttribute("Separation", DoubleValue(0.0));
+        for (double x : {1000.0, 2000.0, 3000.0})
+        {
+            w.Add(0, x, 30.0, 33.3);
+            w.Add(0, x + 40.0, 24.0, 24.0);
+            w.Add(1, x - 10.0, 30.0, 33.3);
+            w.Add(1, x + 200.0, 28.0, 30.0);
+            w.Add(2, x - 60.0, 33.0, 36.0);
+        }
+        w.Build();
+        w.RunFor(20.0);
+        predictions = w.controller->GetCounters().predictions;
+        return w.ended;
+    }
+
+    void DoRun() override
+    {
+        uint64_t with = 0;
+        uint64_t without = 0;
+        const std::vector<CoordinationRecord> a = Run(true, with);
+        const std::vector<CoordinationRecord> b = Run(false, without);
+        NS_TEST_ASSERT_MSG_GT(a.size(), 2u, "coordinations happened");
+        NS_TEST_ASSERT_MSG_LT(with, without, "the pre-filter skipped predictions");
+        NS_TEST_ASSERT_MSG_EQ(a.size(), b.size(), "as many coordinations");
+        for (size_t k = 0; k < a.size() && k < b.size(); ++k)
+        {
+            NS_TEST_ASSERT_MSG_EQ(a[k].hv, b[k].hv, "HV of " << k);
+            NS_TEST_ASSERT_MSG_EQ(a[k].rv, b[k].rv, "RV of " << k);
+            NS_TEST_ASSERT_MSG_EQ(a[k].outcome, b[k].outcome, "outcome of " << k);
+            NS_TEST_ASSERT_MSG_EQ_TOL(a[k].triggerTime, b[k].triggerTime, 1e-9, "trigger " << k);
+            NS_TEST_ASSERT_MSG_EQ_TOL(a[k].intendedTime, b[k].intendedTime, 1e-9, "intended");
+        }
+    }
+};
+
+/**
+ * \ingroup intent-sharing-tests
  * \brief An RV never takes part in two coordinations; coordinations keep their distance.
  */
 class CoordinationExclusionTestCase : public TestCase
@@ -373,6 +428,7 @@ class CoordinationTestSuite : public TestSuite
     {
         AddTestCase(new CoordinationOutcomeTestCase, TestCase::QUICK);
         AddTestCase(new CoordinationExclusionTestCase, TestCase::QUICK);
+        AddTestCase(new CoordinationPrefilterTestCase, TestCase::QUICK);
         AddTestCase(new CoordinationLongRunTestCase(60.0), TestCase::QUICK);
         AddTestCase(new CoordinationLongRunTestCase(600.0), TestCase::EXTENSIVE);
     }
