@@ -690,6 +690,7 @@ main(int argc, char* argv[])
     results.predictions = coordination->GetCounters().predictions;
     results.triggers = coordination->GetCounters().triggers;
     results.simulatedEvents = Simulator::GetEventCount();
+    results.overlaps = traffic->GetOverlapCount();
     results.wallSeconds = progress.Elapsed();
     if (db)
     {

@@ -47,6 +47,7 @@ CREATE TABLE IF NOT EXISTS runs (
     predictions INTEGER,
     triggers INTEGER,
     events INTEGER,
+    overlaps INTEGER,
     ns3_version TEXT NOT NULL,
     module_version TEXT NOT NULL,
     parameters TEXT NOT NULL,
@@ -588,7 +589,8 @@ OutcomeDatabase::CompleteRun(const Run& run, const Results& r)
         Statement u(m_db,
                     "UPDATE runs SET lane_changes = ?, lane_changes_per_veh_h = ?, "
                     "coordinations_active_at_end = ?, trigger_checks = ?, predictions = ?, "
-                    "triggers = ?, events = ?, wall_s = ?, status = 'complete', error = NULL "
+                    "triggers = ?, events = ?, overlaps = ?, wall_s = ?, status = 'complete', "
+                    "error = NULL "
                     "WHERE run_id = ? AND status = 'running' AND started_at = ?");
         u.Bind(1, r.laneChanges)
             .Bind(2, run.vehicleHours > 0.0 ? r.laneChanges / run.vehicleHours : NAN)
@@ -597,9 +599,10 @@ OutcomeDatabase::CompleteRun(const Run& run, const Results& r)
             .Bind(5, r.predictions)
             .Bind(6, r.triggers)
             .Bind(7, r.simulatedEvents)
-            .Bind(8, r.wallSeconds)
-            .Bind(9, run.runId)
-            .Bind(10, run.startedAt)
+            .Bind(8, r.overlaps)
+            .Bind(9, r.wallSeconds)
+            .Bind(10, run.runId)
+            .Bind(11, run.startedAt)
             .Run();
         if (sqlite3_changes(m_db) != 1)
         {

@@ -34,7 +34,7 @@ class OutcomeDatabase
 {
   public:
     /// Version of the schema (SQLite's user_version); a database of another version is refused.
-    static constexpr int SCHEMA_VERSION = 1;
+    static constexpr int SCHEMA_VERSION = 2;
 
     /// What the `runs` table says about a run.
     struct Run
@@ -88,6 +88,7 @@ class OutcomeDatabase
         uint64_t triggers = 0;        //!< triggers (whole run)
         double wallSeconds = 0.0;     //!< wall-clock time of the run [s]
         uint64_t simulatedEvents = 0; //!< ns-3 events executed
+        uint64_t overlaps = 0;        //!< vehicle overlaps counted (0 in a valid run)
     };
 
     /**

@@ -210,7 +210,7 @@ class OutcomeDatabaseSchemaTestCase : public TestCase
             db.CompleteRun(MakeRun("r1", 1), MakeResults());
         }
         Reader r(path);
-        NS_TEST_ASSERT_MSG_EQ(r.Text("PRAGMA user_version"), "1", "schema version");
+        NS_TEST_ASSERT_MSG_EQ(r.Text("PRAGMA user_version"), "2", "schema version");
         const std::map<std::string, std::vector<std::string>> required = {
             {"runs",
              {"run_id",
