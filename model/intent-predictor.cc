@@ -129,38 +129,11 @@ IntentPredictor::Predict(const TrafficState& world,
 
     // 3. Run the driving model and record every window vehicle's trajectory.
     scene.Reset(road, world.GetId(ego), world.GetTime(), dt, GetName());
-    const uint32_t n = m_window.GetN();
-    m_unwrap.assign(n, 0.0);
-    m_lastS.resize(n);
-    for (uint32_t k = 0; k < n; ++k)
-    {
-        Trajectory& tr = scene.Add(m_window.GetId(k),
-                                   m_window.GetType(k),
-                                   m_window.GetDesiredSpeed(k),
-                                   m_window.GetLength(k));
-        m_lastS[k] = m_window.GetPosition(k);
-        tr.Append(m_lastS[k],
-                  m_window.GetLane(k),
-                  m_window.GetSpeed(k),
-                  m_window.GetAcceleration(k));
-    }
-    const double half = 0.5 * road.GetLength();
+    scene.AddWindow(m_window);
     for (uint32_t step = 0; step < steps; ++step)
     {
         m_stepper.Step(m_window);
-        for (uint32_t k = 0; k < n; ++k)
-        {
-            double s = m_window.GetPosition(k);
-            if (road.IsPeriodic() && s < m_lastS[k] - half)
-            {
-                m_unwrap[k] += road.GetLength(); // crossed the seam
-            }
-            m_lastS[k] = s;
-            scene.GetTrajectory(k).Append(s + m_unwrap[k],
-                                          m_window.GetLane(k),
-                                          m_window.GetSpeed(k),
-                                          m_window.GetAcceleration(k));
-        }
+        scene.AppendWindow(m_window);
     }
 }
 

@@ -114,8 +114,6 @@ class IntentPredictor : public TrajectoryPredictor
     TrafficState m_window;           //!< the forecast world
     std::vector<uint32_t> m_indices; //!< window members (world indices)
     std::vector<uint8_t> m_edge;     //!< 1 for frozen edge vehicles (by position in m_indices)
-    std::vector<double> m_unwrap;    //!< per window vehicle: offset added to unwrap positions
-    std::vector<double> m_lastS;     //!< per window vehicle: last recorded position
 };
 
 } // namespace ns3

@@ -313,21 +313,7 @@ IntentV2xPredictor::Predict(const TrafficState& world,
     scene.Reset(road, egoId, world.GetTime(), dt, GetName());
     const uint32_t n = m_window.GetN();
     m_snapLane.assign(n, 0);
-    m_unwrap.assign(n, 0.0);
-    m_lastS.resize(n);
-    for (uint32_t k = 0; k < n; ++k)
-    {
-        Trajectory& tr = scene.Add(m_window.GetId(k),
-                                   m_window.GetType(k),
-                                   m_window.GetDesiredSpeed(k),
-                                   m_window.GetLength(k));
-        m_lastS[k] = m_window.GetPosition(k);
-        tr.Append(m_lastS[k],
-                  m_window.GetLane(k),
-                  m_window.GetSpeed(k),
-                  m_window.GetAcceleration(k));
-    }
-    const double half = 0.5 * road.GetLength();
+    scene.AddWindow(m_window);
     for (uint32_t step = 0; step < steps; ++step)
     {
         // The world's order within a step: everyone moves; then the lane-change decisions in
@@ -337,19 +323,7 @@ IntentV2xPredictor::Predict(const TrafficState& world,
         SnapLanes(0, egoId);
         m_stepper.Decide(m_window);
         SnapLanes(egoId + 1, TrafficState::NONE);
-        for (uint32_t k = 0; k < n; ++k)
-        {
-            double s = m_window.GetPosition(k);
-            if (road.IsPeriodic() && s < m_lastS[k] - half)
-            {
-                m_unwrap[k] += road.GetLength(); // crossed the seam
-            }
-            m_lastS[k] = s;
-            scene.GetTrajectory(k).Append(s + m_unwrap[k],
-                                          m_window.GetLane(k),
-                                          m_window.GetSpeed(k),
-                                          m_window.GetAcceleration(k));
-        }
+        scene.AppendWindow(m_window);
     }
 }
 

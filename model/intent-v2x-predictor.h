@@ -194,8 +194,6 @@ class IntentV2xPredictor : public TrajectoryPredictor
     std::vector<double> m_offsetV;    //!< per window vehicle: speed anchoring offset [m/s]
     double m_t0 = 0.0;                //!< time of the prediction [s]
     std::vector<uint32_t> m_snapLane; //!< per window vehicle: its Intent's lane now
-    std::vector<double> m_unwrap;     //!< per window vehicle: unwrapping offset [m]
-    std::vector<double> m_lastS;      //!< per window vehicle: last recorded position [m]
     PredictedScene m_planScene;       //!< scratch scene of Plan
     uint32_t m_lastHeard = 0;         //!< heard vehicles in the last window
     uint32_t m_lastSensedOnly = 0;    //!< sensed-only vehicles in the last window

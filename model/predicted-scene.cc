@@ -54,4 +54,39 @@ PredictedScene::Find(uint32_t id) const
     return NO_VEHICLE;
 }
 
+void
+PredictedScene::AddWindow(const TrafficState& window)
+{
+    const uint32_t n = window.GetN();
+    m_unwrap.assign(n, 0.0);
+    m_lastS.resize(n);
+    for (uint32_t k = 0; k < n; ++k)
+    {
+        Trajectory& tr =
+            Add(window.GetId(k), window.GetType(k), window.GetDesiredSpeed(k), window.GetLength(k));
+        m_lastS[k] = window.GetPosition(k);
+        tr.Append(m_lastS[k], window.GetLane(k), window.GetSpeed(k), window.GetAcceleration(k));
+    }
+}
+
+void
+PredictedScene::AppendWindow(const TrafficState& window)
+{
+    const RoadGeometry& road = window.GetRoad();
+    const double half = 0.5 * road.GetLength();
+    for (uint32_t k = 0; k < window.GetN() && k < m_lastS.size(); ++k)
+    {
+        double s = window.GetPosition(k);
+        if (road.IsPeriodic() && s < m_lastS[k] - half)
+        {
+            m_unwrap[k] += road.GetLength(); // crossed the seam
+        }
+        m_lastS[k] = s;
+        GetTrajectory(k).Append(s + m_unwrap[k],
+                                window.GetLane(k),
+                                window.GetSpeed(k),
+                                window.GetAcceleration(k));
+    }
+}
+
 } // namespace ns3

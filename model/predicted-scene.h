@@ -7,6 +7,7 @@
 
 #include "no-vehicle.h"
 #include "road-geometry.h"
+#include "traffic-state.h"
 #include "trajectory.h"
 
 #include <cstdint>
@@ -46,6 +47,20 @@ class PredictedScene
      * \return the trajectory
      */
     Trajectory& Add(uint32_t id, uint32_t type, double desiredSpeed, double length);
+
+    /**
+     * \brief Adds every vehicle of a window state, each with its current point (the start of
+     * a forecast the predictor then steps; vehicle k of the window is trajectory k).
+     * \param window the window
+     */
+    void AddWindow(const TrafficState& window);
+
+    /**
+     * \brief Appends every window vehicle's current point, unwrapped across the seam of a
+     * periodic road (positions continue past L instead of jumping back to 0).
+     * \param window the window AddWindow() started from, one step later
+     */
+    void AppendWindow(const TrafficState& window);
 
     /// \return the number of vehicles
     uint32_t GetN() const
@@ -121,6 +136,8 @@ class PredictedScene
     std::vector<uint32_t> m_ids;            //!< identifiers
     std::vector<uint32_t> m_types;          //!< type indices
     std::vector<double> m_v0;               //!< desired speeds
+    std::vector<double> m_unwrap;           //!< AppendWindow: offset added to unwrap positions
+    std::vector<double> m_lastS;            //!< AppendWindow: last recorded position
 };
 
 } // namespace ns3
