@@ -75,6 +75,7 @@ struct Parameters
     std::string benefit = "own-gain";      //!< own-gain | full-incentive
     std::string directions = "overtaking"; //!< overtaking | both
     std::string channel = "ideal";         //!< ideal | wave
+    std::string radio = "highway";         //!< highway | stock (802.11p channel)
     std::string pcap;                      //!< pcap file prefix (empty: none)
     std::string db = "outcomes.db";        //!< outcome database (empty: none)
     bool quiet = false;                    //!< no progress on stderr
@@ -95,6 +96,11 @@ struct Parameters
         AddText(cmd, "benefit", "own-gain or full-incentive", benefit);
         AddText(cmd, "directions", "overtaking or both", directions);
         AddText(cmd, "channel", "ideal (instant, lossless) or wave (IEEE 802.11p)", channel);
+        AddText(cmd,
+                "radio",
+                "802.11p channel: highway (the module's scalable channel) or stock "
+                "(ns-3's YansWifiChannel, for comparison); needs --channel=wave",
+                radio);
         AddText(cmd, "pcap", "pcap file prefix of the radio (empty: none; needs wave)", pcap);
         AddText(cmd, "db", "outcome database (SQLite; --db= writes none)", db);
         cmd.AddValue("quiet",
@@ -177,6 +183,16 @@ struct Parameters
         {
             return "unknown --channel=" + channel + " (use ideal or wave)";
         }
+        if (!HighwayWifiHelper::IsChannelKind(radio))
+        {
+            return "unknown --radio=" + radio + " (use highway or stock)";
+        }
+        if (radio != "highway" && channel != "wave")
+        {
+            return "--radio=" + radio +
+                   ": only the 802.11p channel has a radio (needs "
+                   "--channel=wave)";
+        }
         if (!pcap.empty() && channel != "wave")
         {
             return "--pcap=" + pcap +
@@ -198,6 +214,7 @@ struct Parameters
         rp.AddOption("benefit", benefit);
         rp.AddOption("directions", directions);
         rp.AddOption("channel", channel);
+        rp.AddOption("radio", radio);
         // Where outputs go and what the console shows change no result.
         rp.AddOption("pcap", pcap, false);
         rp.AddOption("db", db, false);
@@ -389,10 +406,26 @@ struct Progress
     uint64_t steps = 0;                          //!< traffic steps so far
     bool quiet = false;                          //!< print nothing
 
+    double warmupWall = 0.0; //!< wall-clock seconds at the warm-up's end
+    double warmupCpu = 0.0;  //!< CPU seconds at the warm-up's end
+
     /// \return wall-clock seconds since the start
     double Elapsed() const
     {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
+
+    /// \return CPU seconds of this process so far
+    static double Cpu()
+    {
+        return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
+    }
+
+    /// \brief Keeps the clocks at the end of the warm-up (the measured part's cost).
+    void MarkWarmupEnd()
+    {
+        warmupWall = Elapsed();
+        warmupCpu = Cpu();
     }
 
     /// \brief CoordinationStarted trace sink.
@@ -531,6 +564,7 @@ main(int argc, char* argv[])
     coordination->Install(traffic);
     MscmHelper mscm;
     mscm.SetChannel(p.channel);
+    mscm.GetRadio().SetChannelKind(p.radio);
     if (!p.pcap.empty())
     {
         mscm.EnablePcap(p.pcap);
@@ -565,9 +599,10 @@ main(int argc, char* argv[])
     traffic->TraceConnectWithoutContext("Step", MakeCallback(&Progress::Step, &progress));
     coordination->TraceConnectWithoutContext("CoordinationStarted",
                                              MakeCallback(&Progress::Started, &progress));
-    Simulator::Schedule(Seconds(p.warmup), [&stats, traffic]() {
+    Simulator::Schedule(Seconds(p.warmup), [&stats, &progress, traffic]() {
         traffic->ResetCounters();
         stats.measuring = true;
+        progress.MarkWarmupEnd();
     });
 
     const TrafficState& st = traffic->GetState();
@@ -762,6 +797,15 @@ main(int argc, char* argv[])
     coordination->GetMessageStatistics().Print(std::cout);
     std::cout << "since the start: trigger checks " << results.checks << ", predictions "
               << results.predictions << ", triggers " << results.triggers << "\n";
+    {
+        // The measured part's cost: simulated seconds per wall-clock (CPU) second.
+        const double wall = results.wallSeconds - progress.warmupWall;
+        const double cpu = Progress::Cpu() - progress.warmupCpu;
+        std::cout << std::setprecision(2) << "cost: wall " << results.wallSeconds << " s, CPU "
+                  << Progress::Cpu() << " s; after the warm-up wall " << wall << " s, CPU " << cpu
+                  << " s, real-time factor " << (wall > 0.0 ? p.duration / wall : 0.0)
+                  << " (wall), " << (cpu > 0.0 ? p.duration / cpu : 0.0) << " (CPU)\n";
+    }
     if (db)
     {
         std::cout << "outcomes: " << p.db << " (run " << run.runId << ", wall "

@@ -43,6 +43,8 @@ done <<'EOF'
 --scenario=somewhere|unknown --scenario
 --channel=radio|unknown --channel=radio
 --pcap=trace|needs --channel=wave
+--radio=yans --channel=wave|unknown --radio=yans
+--radio=stock|only the 802.11p channel has a radio
 --quiet=maybe|--quiet=maybe
 --RngRun=3x|--RngRun=3x: not a non-negative integer
 --ns3::HighwayTraffic::CarTimeGap=1.2x|CarTimeGap=1.2x: not a number

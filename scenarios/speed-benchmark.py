@@ -1,0 +1,200 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-only
+"""Speed benchmarks of the full study run over 802.11p (issue 10), on one core each.
+
+  scenarios/speed-benchmark.py rtf       # 1. real-time factor, 5 km, d25, per predictor,
+                                         #    the module's channel beside stock YansWifiChannel
+  scenarios/speed-benchmark.py scale     # 2. the same on 20 km (3000 vehicles) and 5 km, both
+                                         #    channels, and the 20 km / 5 km cost ratio
+  scenarios/speed-benchmark.py profile   # 3. where a full run's CPU time goes (perf record)
+
+Every figure comes from highway-intent's own "cost:" line: the CPU and wall time of the part
+after the warm-up, and the real-time factor (simulated seconds per second; at least 1 means as
+fast as real time). Runs are one at a time (--jobs 2 runs two side by side) and write no
+database. The optimized build is used (built first unless --no-build).
+"""
+
+import argparse
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+from concurrent.futures import ThreadPoolExecutor
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "scenarios"))
+import campaign  # noqa: E402  (find_binary, build)
+
+COST = re.compile(r"^cost: wall ([0-9.]+) s, CPU ([0-9.]+) s; after the warm-up wall ([0-9.]+) s, "
+                  r"CPU ([0-9.]+) s, real-time factor ([0-9.]+) \(wall\), ([0-9.]+) \(CPU\)",
+                  re.M)
+VEHICLES = re.compile(r"^vehicles: ([0-9]+)", re.M)
+
+# Where a sample's function belongs (first match wins), for the breakdown of benchmark 3.
+CATEGORIES = [
+    ("traffic", r"TrafficStepper|TrafficState|IdmModel|MobilModel|HighwayTraffic|"
+                r"HighwayMobilityModel|RoadGeometry|Eigen::"),
+    ("prediction and trigger", r"Predictor|PredictedScene|TriggerCheck|LaneChangeTrigger|"
+                               r"Trajectory|IntentStore|ReceivedIntent|PlanIntent|Plan\b"),
+    ("protocol", r"Mscm|CoordinationController|IdealMscmChannel|CoordinationRecord"),
+    ("radio", r"Wifi|Yans|Ocb|Wave|Interference|Propagation|ErrorRate|Nist|Preamble|Ppdu|Psdu|"
+              r"Mpdu|PhyEntity|OfdmPhy|Mac|Txop|ChannelAccess|Frame|PacketSocket|NetDevice|"
+              r"Spectrum"),
+    ("ns-3 core (events, packets, tags, memory)", r"."),
+]
+
+
+def run(binary, options, jobs_note=""):
+    """Runs highway-intent, returns its figures."""
+    cmd = [binary] + options + ["--db=", "--quiet"]
+    out = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    if out.returncode != 0:
+        sys.exit("speed-benchmark: %s failed (%d): %s" % (" ".join(cmd), out.returncode,
+                                                           out.stderr.strip()[-400:]))
+    m = COST.search(out.stdout)
+    if not m:
+        sys.exit("speed-benchmark: no cost line in the output of %s" % " ".join(cmd))
+    wall, cpu, mwall, mcpu, rtf_wall, rtf_cpu = (float(x) for x in m.groups())
+    v = VEHICLES.search(out.stdout)
+    return {"cmd": cmd, "cpu": mcpu, "wall": mwall, "rtf_cpu": rtf_cpu, "rtf_wall": rtf_wall,
+            "vehicles": int(v.group(1)) if v else 0, "total_cpu": cpu}
+
+
+def options(args, length, predictor, radio):
+    return ["--length=%g" % length, "--density=%g" % args.density, "--channel=wave",
+            "--radio=" + radio, "--predictor=" + predictor, "--warmup=%g" % args.warmup,
+            "--duration=%g" % args.duration, "--RngRun=%d" % args.run] + args.extra
+
+
+def run_all(binary, configs, jobs):
+    with ThreadPoolExecutor(max_workers=jobs) as pool:
+        return list(pool.map(lambda o: run(binary, o), configs))
+
+
+def show_command(r):
+    print("    " + " ".join(r["cmd"][1:]))
+
+
+def cmd_rtf(args, binary):
+    configs = [options(args, args.length, p, radio)
+               for p in args.predictors for radio in ("highway", "stock")]
+    results = run_all(binary, configs, args.jobs)
+    print("1. real-time factor after a %g s warm-up, %g s measured, %g m road, density %g "
+          "(simulated s per CPU s; wall in brackets)" % (args.warmup, args.duration,
+                                                        args.length, args.density))
+    print("%-12s %9s %20s %20s %8s" % ("predictor", "vehicles", "highway channel",
+                                       "stock YansWifiChannel", "speed-up"))
+    for i, p in enumerate(args.predictors):
+        h, s = results[2 * i], results[2 * i + 1]
+        print("%-12s %9d %10.3f (%6.3f) %10.3f (%6.3f) %8.2f" % (
+            p, h["vehicles"], h["rtf_cpu"], h["rtf_wall"], s["rtf_cpu"], s["rtf_wall"],
+            s["cpu"] / h["cpu"]))
+    print("commands (program: %s):" % binary)
+    for r in results:
+        show_command(r)
+
+
+def cmd_scale(args, binary):
+    small, large = args.length, args.large
+    configs = [options(args, length, args.predictor, radio)
+               for length in (small, large) for radio in ("highway", "stock")]
+    r = run_all(binary, configs, args.jobs)
+    print("2. %s, density %g, %g s warm-up, %g s measured: CPU s per simulated s" % (
+        args.predictor, args.density, args.warmup, args.duration))
+    print("%-10s %9s %12s %12s %10s" % ("road [m]", "vehicles", "highway", "stock", "speed-up"))
+    for k, length in enumerate((small, large)):
+        h, s = r[2 * k], r[2 * k + 1]
+        print("%-10g %9d %12.3f %12.3f %10.2f" % (length, h["vehicles"],
+                                                  h["cpu"] / args.duration,
+                                                  s["cpu"] / args.duration, s["cpu"] / h["cpu"]))
+    print("cost ratio %g m / %g m: highway %.2f, stock %.2f" % (
+        large, small, r[2]["cpu"] / r[0]["cpu"], r[3]["cpu"] / r[1]["cpu"]))
+    print("commands (program: %s):" % binary)
+    for x in r:
+        show_command(x)
+
+
+def classify(symbol):
+    for name, pattern in CATEGORIES:
+        if re.search(pattern, symbol):
+            return name
+    return CATEGORIES[-1][0]
+
+
+def cmd_profile(args, binary):
+    if not shutil.which("perf"):
+        sys.exit("speed-benchmark: perf is missing (Debian: apt-get install linux-perf)")
+    opts = options(args, args.length, args.predictor, "highway") + ["--db=", "--quiet"]
+    with tempfile.TemporaryDirectory() as tmp:
+        data = os.path.join(tmp, "perf.data")
+        rec = ["perf", "record", "-e", "cpu-clock", "-F", str(args.frequency), "-o", data, "--",
+               binary] + opts
+        out = subprocess.run(rec, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        if out.returncode != 0:
+            sys.exit("speed-benchmark: perf record failed: %s" % out.stderr.strip()[-400:])
+        rep = subprocess.run(["perf", "report", "-i", data, "--no-children", "--sort", "sym",
+                              "--stdio", "-F", "overhead,sym", "--percent-limit", "0"],
+                             stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
+    shares = {name: 0.0 for name, _ in CATEGORIES}
+    top = {name: [] for name, _ in CATEGORIES}
+    for line in rep.stdout.splitlines():
+        m = re.match(r"^\s*([0-9.]+)%\s+\[[.kA-Za-z]\]\s+(.*)$", line)
+        if not m:
+            continue
+        share, symbol = float(m.group(1)), m.group(2).strip()
+        name = classify(symbol)
+        shares[name] += share
+        top[name].append((share, symbol))
+    cost = COST.search(out.stdout)
+    print("3. where the CPU time of a full run goes (%s, %g m, density %g, %g s warm-up + %g s; "
+          "self time per function, whole run)" % (args.predictor, args.length, args.density,
+                                                  args.warmup, args.duration))
+    if cost:
+        print("   run: CPU %s s in all, real-time factor after the warm-up %s (CPU)" % (
+            cost.group(2), cost.group(6)))
+    for name, _ in CATEGORIES:
+        print("%6.1f %%  %s" % (shares[name], name))
+        for share, symbol in sorted(top[name], reverse=True)[:args.top]:
+            print("           %5.1f %%  %s" % (share, symbol[:110]))
+    own = sum(shares[n] for n in ("traffic", "prediction and trigger", "protocol"))
+    print("module's own code (traffic, prediction, protocol): %.1f %%" % own)
+    print("command: " + " ".join(rec[:7]) + " -- " + " ".join([os.path.basename(binary)] + opts))
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("benchmark", choices=["rtf", "scale", "profile"])
+    ap.add_argument("--density", type=float, default=25.0)
+    ap.add_argument("--length", type=float, default=5000.0, help="road [m] (default 5000)")
+    ap.add_argument("--large", type=float, default=20000.0, help="scale: the long road [m]")
+    ap.add_argument("--warmup", type=float, default=5.0, help="warm-up [s] (not timed)")
+    ap.add_argument("--duration", type=float, default=5.0, help="timed part [s]")
+    ap.add_argument("--run", type=int, default=1, help="RngRun")
+    ap.add_argument("--predictors", nargs="+", default=["baseline", "intent", "intent-v2x"])
+    ap.add_argument("--predictor", default="intent", help="scale, profile: the predictor")
+    ap.add_argument("--jobs", type=int, default=1, help="runs at once (default 1)")
+    ap.add_argument("--frequency", type=int, default=499, help="profile: samples per s")
+    ap.add_argument("--top", type=int, default=4, help="profile: functions shown per part")
+    ap.add_argument("--no-build", action="store_true")
+    ap.add_argument("--binary", help="the highway-intent program (default: optimized build)")
+    ap.add_argument("--set", dest="extra", action="append", default=[],
+                    help="one more highway-intent option, e.g. "
+                         "--set=--ns3::HighwayWifiChannel::IndexMargin=3")
+    args = ap.parse_args(argv)
+    try:
+        if args.binary:
+            binary = os.path.abspath(args.binary)
+        else:
+            if not args.no_build:
+                campaign.build("optimized")
+            binary = campaign.find_binary("optimized")
+    except campaign.CampaignError as e:
+        sys.exit("speed-benchmark: %s" % e)
+    {"rtf": cmd_rtf, "scale": cmd_scale, "profile": cmd_profile}[args.benchmark](args, binary)
+
+
+if __name__ == "__main__":
+    main()
