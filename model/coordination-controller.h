@@ -127,6 +127,12 @@ class CoordinationController : public Object
     /// \return the predictor's name
     std::string GetPredictorName() const;
 
+    /// \return the predictor
+    Predictor GetPredictor() const
+    {
+        return m_predictor;
+    }
+
     /**
      * \param name baseline, baseline-ca, intent or intent-v2x
      * \param predictor output

@@ -13,6 +13,7 @@
 #include "ns3/abort.h"
 #include "ns3/boolean.h"
 #include "ns3/double.h"
+#include "ns3/enum.h"
 #include "ns3/log.h"
 #include "ns3/node.h"
 #include "ns3/packet-socket-address.h"
@@ -80,10 +81,18 @@ MscmApplication::GetTypeId()
                           MakeTimeAccessor(&MscmApplication::m_heardLifetime),
                           MakeTimeChecker(Seconds(0)))
             .AddAttribute("SendIntents",
-                          "Whether the vehicle broadcasts Intents (its planned trajectory)",
-                          BooleanValue(true),
-                          MakeBooleanAccessor(&MscmApplication::m_sendIntents),
-                          MakeBooleanChecker())
+                          "Whether the vehicle broadcasts Intents (its planned trajectory): "
+                          "auto (over 802.11p always, so that every predictor loads the "
+                          "channel alike; on the ideal channel, which has no load, only when "
+                          "the predictor is intent-v2x, the one that reads them), true or false",
+                          EnumValue(INTENTS_AUTO),
+                          MakeEnumAccessor(&MscmApplication::m_intentSending),
+                          MakeEnumChecker(INTENTS_AUTO,
+                                          "auto",
+                                          INTENTS_ALWAYS,
+                                          "true",
+                                          INTENTS_NEVER,
+                                          "false"))
             .AddAttribute("IntentInterval",
                           "Tracking trajectories: an Intent at least this often",
                           TimeValue(Seconds(1.0)),
@@ -227,6 +236,10 @@ MscmApplication::StartApplication()
     m_lastIntentTime = Now() - m_random->GetValue(0.0, m_intentInterval.GetSeconds());
     m_nextPlanCheck = Now() + m_random->GetValue(0.0, m_planCheckInterval.GetSeconds());
     m_lastIntent.reset();
+    m_sendIntents =
+        m_intentSending == INTENTS_ALWAYS ||
+        (m_intentSending == INTENTS_AUTO &&
+         (!m_ideal || m_controller->GetPredictor() == CoordinationController::INTENT_V2X));
     if (m_ideal)
     {
         m_ideal->Attach(this);

@@ -49,6 +49,20 @@ class MscmApplication : public Application, private MscmAgent::Actions
     MscmApplication();
     ~MscmApplication() override;
 
+    /// Whether the vehicle broadcasts Intents (attribute SendIntents).
+    enum IntentSending
+    {
+        INTENTS_AUTO, //!< over 802.11p always; on the ideal channel only if a predictor reads them
+        INTENTS_ALWAYS, //!< always
+        INTENTS_NEVER   //!< never
+    };
+
+    /// \return whether this vehicle broadcasts Intents (valid once started)
+    bool IsSendingIntents() const
+    {
+        return m_sendIntents;
+    }
+
     /**
      * TracedCallback signature for messages.
      * \param [in] id the vehicle's identifier
@@ -183,23 +197,24 @@ class MscmApplication : public Application, private MscmAgent::Actions
     Ptr<UniformRandomVariable> m_random;                //!< Intent phase and jitter
 
     // Attributes.
-    Time m_requestInterval;       //!< Request period
-    Time m_negotiationTimeout;    //!< negotiation timeout
-    Time m_confirmationInterval;  //!< Confirmation period
-    Time m_timeoutMargin;         //!< execution timeout after the completion estimate
-    Time m_rvConfirmationTimeout; //!< RV releases after this silence
-    Time m_maxMessageAge;         //!< older messages are stale
-    Time m_heardLifetime;         //!< heard-mode memory of a coordination
-    bool m_sendIntents;           //!< whether the vehicle sends Intents
-    Time m_intentInterval;        //!< Intent at least this often
-    double m_intentPosition;      //!< tracking threshold on position [m]
-    double m_intentSpeed;         //!< tracking threshold on speed [m/s]
-    Time m_planCheckInterval;     //!< plan-versus-Intent comparison period
-    double m_nextPlanCheck = 0.0; //!< next comparison [s]
-    Time m_intentPointInterval;   //!< time between trajectory points
-    Time m_intentHorizon;         //!< length of the planned trajectory
-    Time m_maxJitter;             //!< 802.11p transmit jitter
-    uint16_t m_protocol;          //!< packet socket protocol number
+    Time m_requestInterval;        //!< Request period
+    Time m_negotiationTimeout;     //!< negotiation timeout
+    Time m_confirmationInterval;   //!< Confirmation period
+    Time m_timeoutMargin;          //!< execution timeout after the completion estimate
+    Time m_rvConfirmationTimeout;  //!< RV releases after this silence
+    Time m_maxMessageAge;          //!< older messages are stale
+    Time m_heardLifetime;          //!< heard-mode memory of a coordination
+    IntentSending m_intentSending; //!< SendIntents: auto, true or false
+    bool m_sendIntents = false;    //!< whether the vehicle sends Intents (from m_intentSending)
+    Time m_intentInterval;         //!< Intent at least this often
+    double m_intentPosition;       //!< tracking threshold on position [m]
+    double m_intentSpeed;          //!< tracking threshold on speed [m/s]
+    Time m_planCheckInterval;      //!< plan-versus-Intent comparison period
+    double m_nextPlanCheck = 0.0;  //!< next comparison [s]
+    Time m_intentPointInterval;    //!< time between trajectory points
+    Time m_intentHorizon;          //!< length of the planned trajectory
+    Time m_maxJitter;              //!< 802.11p transmit jitter
+    uint16_t m_protocol;           //!< packet socket protocol number
 
     TracedCallback<uint32_t, const MscmMessage&, uint32_t> m_txTrace;           //!< sent
     TracedCallback<uint32_t, const MscmMessage&, uint32_t> m_rxTrace;           //!< received

@@ -389,7 +389,7 @@ class CoordinationLongRunTestCase : public TestCase
         m_controller->SetAttribute("Separation", DoubleValue(separation));
         m_controller->Install(m_traffic);
         MscmHelper mscm;
-        mscm.SetApplicationAttribute("SendIntents", BooleanValue(false));
+        mscm.SetApplicationAttribute("SendIntents", StringValue("false"));
         mscm.AssignStreams(mscm.Install(m_controller, nodes), 0);
         m_controller->TraceConnectWithoutContext(
             "CoordinationStarted",

@@ -379,6 +379,7 @@ class MscmIntentTestCase : public TestCase
             CoordinationScenario w;
             w.Add(1, 1000.0, 30.0, 30.0);
             w.Add(1, 3000.0, 30.0, 30.0);
+            w.mscm.SetApplicationAttribute("SendIntents", StringValue("true"));
             w.Build("ideal");
             TxLog log;
             log.Connect(w);
@@ -398,6 +399,7 @@ class MscmIntentTestCase : public TestCase
             CoordinationScenario w;
             w.Add(1, 1100.0, 30.0, 30.0);
             w.Add(1, 1000.0, 30.0, 30.0);
+            w.mscm.SetApplicationAttribute("SendIntents", StringValue("true"));
             w.Build("ideal");
             TxLog log;
             log.Connect(w);
@@ -442,6 +444,58 @@ class MscmIntentTestCase : public TestCase
 
 /**
  * \ingroup intent-sharing-tests
+ * \brief SendIntents=auto: over 802.11p every predictor's vehicles load the channel with
+ * Intents; on the ideal channel only intent-v2x, the predictor that reads them, pays for them.
+ */
+class MscmIntentSendingTestCase : public TestCase
+{
+  public:
+    MscmIntentSendingTestCase()
+        : TestCase("SendIntents: auto sends over 802.11p and for intent-v2x, true and false force")
+    {
+    }
+
+  private:
+    void DoRun() override
+    {
+        struct Case
+        {
+            const char* channel;   //!< ideal or wave
+            const char* predictor; //!< the controller's predictor
+            const char* mode;      //!< SendIntents
+            bool sends;            //!< expected
+        };
+
+        for (const Case& c : {Case{"ideal", "baseline", "auto", false},
+                              Case{"ideal", "intent", "auto", false},
+                              Case{"ideal", "intent-v2x", "auto", true},
+                              Case{"wave", "baseline", "auto", true},
+                              Case{"ideal", "baseline", "true", true},
+                              Case{"wave", "intent-v2x", "false", false}})
+        {
+            CoordinationScenario w(2000.0, 1);
+            w.Add(1, 1000.0, 30.0, 30.0);
+            w.Add(1, 1100.0, 30.0, 30.0);
+            w.controller->SetAttribute("Predictor", StringValue(c.predictor));
+            w.mscm.SetApplicationAttribute("SendIntents", StringValue(c.mode));
+            w.Build(c.channel);
+            TxLog log;
+            log.Connect(w);
+            w.RunFor(2.05);
+            const std::string what =
+                std::string(c.channel) + "/" + c.predictor + "/SendIntents=" + c.mode;
+            NS_TEST_ASSERT_MSG_EQ(w.App(0)->IsSendingIntents(), c.sends, what);
+            NS_TEST_ASSERT_MSG_EQ(log.intentTimes.empty(), (!c.sends), what << ": Intents sent");
+            const MscmStatistics& st = w.controller->GetMessageStatistics();
+            NS_TEST_ASSERT_MSG_EQ((st.types[MscmMessage::INTENT].received > 0),
+                                  c.sends,
+                                  what << ": Intents received");
+        }
+    }
+};
+
+/**
+ * \ingroup intent-sharing-tests
  * \brief The MSCM protocol with real 802.11p devices.
  */
 class MscmProtocolTestSuite : public TestSuite
@@ -453,6 +507,7 @@ class MscmProtocolTestSuite : public TestSuite
         AddTestCase(new MscmOverWaveTestCase, TestCase::QUICK);
         AddTestCase(new MscmAdversityTestCase, TestCase::QUICK);
         AddTestCase(new MscmIntentTestCase, TestCase::QUICK);
+        AddTestCase(new MscmIntentSendingTestCase, TestCase::QUICK);
     }
 };
 
