@@ -117,8 +117,10 @@ def cmd_scale(args, binary):
 
 
 def classify(symbol):
+    """The part a function belongs to, by its qualified name (not its argument types)."""
+    function = symbol.split("(")[0]
     for name, pattern in CATEGORIES:
-        if re.search(pattern, symbol):
+        if re.search(pattern, function):
             return name
     return CATEGORIES[-1][0]
 

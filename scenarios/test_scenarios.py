@@ -310,5 +310,55 @@ class LocalCampaign(unittest.TestCase):
                                  "another grid in the same directory is refused")
 
 
+
+def load_speed_benchmark():
+    import importlib.util
+    spec = importlib.util.spec_from_file_location("speed_benchmark",
+                                                  os.path.join(HERE, "speed-benchmark.py"))
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+class SpeedBenchmark(unittest.TestCase):
+    def test_cost_line_and_failure(self):
+        sb = load_speed_benchmark()
+        with tempfile.TemporaryDirectory() as tmp:
+            program = os.path.join(tmp, "fake")
+            with open(program, "w") as f:
+                f.write(textwrap.dedent("""\
+                    #!/bin/sh
+                    case "$*" in *--radio=stock*) echo "the stock run fails" >&2; exit 3;; esac
+                    echo "vehicles: 750 (600 cars, 150 trucks), warm-up 5 s, measured 5 s"
+                    echo "cost: wall 90.50 s, CPU 80.25 s; after the warm-up wall 45.00 s, CPU 40.00 s, real-time factor 0.11 (wall), 0.12 (CPU)"
+                    """))
+            os.chmod(program, os.stat(program).st_mode | stat.S_IEXEC)
+            r = sb.run(program, ["--radio=highway"])
+            self.assertEqual((r["vehicles"], r["cpu"], r["wall"], r["rtf_cpu"]),
+                             (750, 40.0, 45.0, 0.12))
+            self.assertIn("--db=", r["cmd"])
+            with self.assertRaises(SystemExit) as e:
+                sb.run(program, ["--radio=stock"])
+            self.assertIn("the stock run fails", str(e.exception.code))
+
+    def test_breakdown_categories(self):
+        sb = load_speed_benchmark()
+        expect = {
+            "ns3::TrafficStepper::Step(ns3::TrafficState&)": "traffic",
+            "ns3::MobilModel::Evaluate": "traffic",
+            "ns3::IntentV2xPredictor::Plan(ns3::TrafficState const&, unsigned int)": "prediction and trigger",
+            "ns3::TriggerCheck::Check": "prediction and trigger",
+            "ns3::MscmApplication::HandleRead(ns3::Ptr<ns3::Socket>)": "protocol",
+            "ns3::MscmCodec::Deserialize": "protocol",
+            "ns3::HighwayWifiChannel::Send": "radio",
+            "ns3::InterferenceHelper::Add": "radio",
+            "ns3::YansWifiPhy::StartTx": "radio",
+            "ns3::DefaultSimulatorImpl::ProcessOneEvent": "ns-3 core (events, packets, tags, memory)",
+            "malloc": "ns-3 core (events, packets, tags, memory)",
+        }
+        for symbol, category in expect.items():
+            self.assertEqual(sb.classify(symbol), category, symbol)
+
+
 if __name__ == "__main__":
     unittest.main()
