@@ -31,6 +31,7 @@ COST = re.compile(r"^cost: wall ([0-9.]+) s, CPU ([0-9.]+) s; after the warm-up 
                   r"CPU ([0-9.]+) s, real-time factor ([0-9.]+) \(wall\), ([0-9.]+) \(CPU\)",
                   re.M)
 VEHICLES = re.compile(r"^vehicles: ([0-9]+)", re.M)
+DURATION = re.compile(r"^vehicles: .*, measured ([0-9.e+]+) s", re.M)
 
 # Where a sample's function belongs (first match wins), for the breakdown of benchmark 3.
 CATEGORIES = [
@@ -57,6 +58,10 @@ def run(binary, options, jobs_note=""):
     if not m:
         sys.exit("speed-benchmark: no cost line in the output of %s" % " ".join(cmd))
     wall, cpu, mwall, mcpu, rtf_wall, rtf_cpu = (float(x) for x in m.groups())
+    d = DURATION.search(out.stdout)
+    if d and mcpu > 0 and mwall > 0:
+        # From the times (two decimals) rather than the printed factors (two decimals too).
+        rtf_cpu, rtf_wall = float(d.group(1)) / mcpu, float(d.group(1)) / mwall
     v = VEHICLES.search(out.stdout)
     return {"cmd": cmd, "cpu": mcpu, "wall": mwall, "rtf_cpu": rtf_cpu, "rtf_wall": rtf_wall,
             "vehicles": int(v.group(1)) if v else 0, "total_cpu": cpu}
@@ -88,7 +93,7 @@ def cmd_rtf(args, binary):
                                        "stock YansWifiChannel", "speed-up"))
     for i, p in enumerate(args.predictors):
         h, s = results[2 * i], results[2 * i + 1]
-        print("%-12s %9d %10.3f (%6.3f) %10.3f (%6.3f) %8.2f" % (
+        print("%-12s %9d %10.4f (%6.4f) %10.4f (%6.4f) %8.2f" % (
             p, h["vehicles"], h["rtf_cpu"], h["rtf_wall"], s["rtf_cpu"], s["rtf_wall"],
             s["cpu"] / h["cpu"]))
     print("commands (program: %s):" % binary)

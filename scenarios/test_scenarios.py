@@ -335,7 +335,7 @@ class SpeedBenchmark(unittest.TestCase):
             os.chmod(program, os.stat(program).st_mode | stat.S_IEXEC)
             r = sb.run(program, ["--radio=highway"])
             self.assertEqual((r["vehicles"], r["cpu"], r["wall"], r["rtf_cpu"]),
-                             (750, 40.0, 45.0, 0.12))
+                             (750, 40.0, 45.0, 0.125))
             self.assertIn("--db=", r["cmd"])
             with self.assertRaises(SystemExit) as e:
                 sb.run(program, ["--radio=stock"])
