@@ -167,7 +167,8 @@ def cmd_profile(args, binary):
             print("           %5.1f %%  %s" % (share, symbol[:110]))
     own = sum(shares[n] for n in ("traffic", "prediction and trigger", "protocol"))
     print("module's own code (traffic, prediction, protocol): %.1f %%" % own)
-    print("command: " + " ".join(rec[:7]) + " -- " + " ".join([os.path.basename(binary)] + opts))
+    print("command: perf record -e cpu-clock -F %d -- %s" % (
+        args.frequency, " ".join([os.path.basename(binary)] + opts)))
 
 
 def main(argv=None):
