@@ -296,6 +296,30 @@ class StepperOverlapTestCase : public TestCase
             }
         }
 
+        // A slight overlap: a frozen vehicle at 30 m/s, 2.9 m behind a stopped obstacle, is
+        // 0.1 m into it after one step; that counts once.
+        {
+            TrafficState st2(road);
+            st2.SetTypes({car, obstacle});
+            TrafficState::VehicleInit a;
+            a.desiredSpeed = 30.0;
+            a.speed = 30.0;
+            a.position = 100.0;
+            uint32_t f = st2.Add(a);
+            a.id = 1;
+            a.type = 1;
+            a.speed = 0.0;
+            a.position = 100.0 + obstacle.length + 2.9;
+            st2.Add(a);
+            st2.SortLanes();
+            st2.SetFrozen(f, true);
+            TrafficStepper::Config cfg;
+            cfg.frozenBrake = false;
+            TrafficStepper stepper(cfg);
+            stepper.Step(st2);
+            NS_TEST_ASSERT_MSG_EQ(stepper.GetOverlapCount(), 1u, "an overlap of 0.1 m counts");
+        }
+
         // A state with two vehicles 3 m apart (front bumpers, 5 m long) overlaps.
         TrafficState st(road);
         st.SetTypes({car});
