@@ -799,10 +799,11 @@ main(int argc, char* argv[])
               << results.predictions << ", triggers " << results.triggers << "\n";
     {
         // The measured part's cost: simulated seconds per wall-clock (CPU) second.
+        const double cpuTotal = Progress::Cpu();
         const double wall = results.wallSeconds - progress.warmupWall;
-        const double cpu = Progress::Cpu() - progress.warmupCpu;
+        const double cpu = cpuTotal - progress.warmupCpu;
         std::cout << std::setprecision(2) << "cost: wall " << results.wallSeconds << " s, CPU "
-                  << Progress::Cpu() << " s; after the warm-up wall " << wall << " s, CPU " << cpu
+                  << cpuTotal << " s; after the warm-up wall " << wall << " s, CPU " << cpu
                   << " s, real-time factor " << (wall > 0.0 ? p.duration / wall : 0.0)
                   << " (wall), " << (cpu > 0.0 ? p.duration / cpu : 0.0) << " (CPU)\n";
     }

@@ -47,7 +47,7 @@ CATEGORIES = [
 ]
 
 
-def run(binary, options, jobs_note=""):
+def run(binary, options):
     """Runs highway-intent, returns its figures."""
     cmd = [binary] + options + ["--db=", "--quiet"]
     out = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
@@ -55,16 +55,16 @@ def run(binary, options, jobs_note=""):
         sys.exit("speed-benchmark: %s failed (%d): %s" % (" ".join(cmd), out.returncode,
                                                            out.stderr.strip()[-400:]))
     m = COST.search(out.stdout)
-    if not m:
-        sys.exit("speed-benchmark: no cost line in the output of %s" % " ".join(cmd))
-    wall, cpu, mwall, mcpu, rtf_wall, rtf_cpu = (float(x) for x in m.groups())
     d = DURATION.search(out.stdout)
-    if d and mcpu > 0 and mwall > 0:
-        # From the times (two decimals) rather than the printed factors (two decimals too).
-        rtf_cpu, rtf_wall = float(d.group(1)) / mcpu, float(d.group(1)) / mwall
-    v = VEHICLES.search(out.stdout)
-    return {"cmd": cmd, "cpu": mcpu, "wall": mwall, "rtf_cpu": rtf_cpu, "rtf_wall": rtf_wall,
-            "vehicles": int(v.group(1)) if v else 0, "total_cpu": cpu}
+    if not m or not d:
+        sys.exit("speed-benchmark: no cost or vehicles line in the output of %s" % " ".join(cmd))
+    mwall, mcpu = float(m.group(3)), float(m.group(4))
+    duration = float(d.group(1))
+    # The factors from the times (two decimals) rather than as printed (two decimals too).
+    return {"cmd": cmd, "cpu": mcpu, "wall": mwall,
+            "rtf_cpu": duration / mcpu if mcpu > 0 else 0.0,
+            "rtf_wall": duration / mwall if mwall > 0 else 0.0,
+            "vehicles": int(VEHICLES.search(out.stdout).group(1))}
 
 
 def options(args, length, predictor, radio):

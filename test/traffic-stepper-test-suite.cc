@@ -7,6 +7,7 @@
 #include "ns3/traffic-stepper.h"
 
 #include <cmath>
+#include <utility>
 
 using namespace ns3;
 
@@ -251,24 +252,31 @@ class StepperOverlapTestCase : public TestCase
         VehicleParams obstacle = car;
         obstacle.vehicleClass = VehicleParams::OBSTACLE;
 
-        // A frozen vehicle at 30 m/s, 1 m behind a stopped obstacle: with frozenBrake off it
-        // drives through it. The sort then puts it ahead again; the counter must still see it.
-        for (bool brake : {false, true})
-        {
-            TrafficState st(road);
+        // A vehicle frozen at 30 m/s at s = 100 m, `gap` metres (bumper to bumper) behind a
+        // stopped obstacle; returns their indices (frozen, obstacle).
+        auto frozenBehindObstacle = [&](TrafficState& st, double gap) {
             st.SetTypes({car, obstacle});
             TrafficState::VehicleInit init;
             init.desiredSpeed = 30.0;
             init.speed = 30.0;
             init.position = 100.0;
-            uint32_t f = st.Add(init);
+            const uint32_t frozen = st.Add(init);
             init.id = 1;
             init.type = 1;
             init.speed = 0.0;
-            init.position = 100.0 + 5.0 + 20.0;
-            uint32_t o = st.Add(init);
+            init.position = 100.0 + obstacle.length + gap;
+            const uint32_t stopped = st.Add(init);
             st.SortLanes();
-            st.SetFrozen(f, true);
+            st.SetFrozen(frozen, true);
+            return std::make_pair(frozen, stopped);
+        };
+
+        // A frozen vehicle at 30 m/s, 20 m behind a stopped obstacle: with frozenBrake off it
+        // drives through it. The sort then puts it ahead again; the counter must still see it.
+        for (bool brake : {false, true})
+        {
+            TrafficState st(road);
+            const auto [f, o] = frozenBehindObstacle(st, 20.0);
             TrafficStepper::Config cfg;
             cfg.frozenBrake = brake;
             TrafficStepper stepper(cfg);
@@ -300,19 +308,7 @@ class StepperOverlapTestCase : public TestCase
         // 0.1 m into it after one step; that counts once.
         {
             TrafficState st2(road);
-            st2.SetTypes({car, obstacle});
-            TrafficState::VehicleInit a;
-            a.desiredSpeed = 30.0;
-            a.speed = 30.0;
-            a.position = 100.0;
-            uint32_t f = st2.Add(a);
-            a.id = 1;
-            a.type = 1;
-            a.speed = 0.0;
-            a.position = 100.0 + obstacle.length + 2.9;
-            st2.Add(a);
-            st2.SortLanes();
-            st2.SetFrozen(f, true);
+            frozenBehindObstacle(st2, 2.9);
             TrafficStepper::Config cfg;
             cfg.frozenBrake = false;
             TrafficStepper stepper(cfg);
