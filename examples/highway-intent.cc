@@ -22,6 +22,7 @@
 #include "ns3/mscm-helper.h"
 #include "ns3/outcome-database.h"
 #include "ns3/run-parameters.h"
+#include "ns3/wifi-net-device.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -76,6 +77,9 @@ struct Parameters
     std::string directions = "overtaking"; //!< overtaking | both
     std::string channel = "ideal";         //!< ideal | wave
     std::string radio = "highway";         //!< highway | stock (802.11p channel)
+    double txPower = 23.0;                 //!< 802.11p transmit power [dBm]
+    double rxSensitivity = -101.0;         //!< RxSensitivity, ns-3's 20 MHz definition [dBm]
+    double floor = -1000.0;                //!< highway channel's interference floor [dBm]
     std::string pcap;                      //!< pcap file prefix (empty: none)
     std::string db = "outcomes.db";        //!< outcome database (empty: none)
     bool quiet = false;                    //!< no progress on stderr
@@ -101,6 +105,19 @@ struct Parameters
                 "802.11p channel: highway (the module's scalable channel) or stock "
                 "(ns-3's YansWifiChannel, for comparison); needs --channel=wave",
                 radio);
+        AddNumber(cmd, "txPower", "802.11p transmit power [dBm] (needs wave)", txPower);
+        AddNumber(cmd,
+                  "rxSensitivity",
+                  "802.11p receivers ignore weaker signals entirely, as ns-3 defines "
+                  "RxSensitivity: for 20 MHz, so 3 dB lower on the 10 MHz channel [dBm] "
+                  "(needs wave)",
+                  rxSensitivity);
+        AddNumber(cmd,
+                  "floor",
+                  "interference floor of the highway channel: weaker signals are not "
+                  "delivered, not even as interference [dBm]; -1000: none (needs wave and "
+                  "--radio=highway)",
+                  floor);
         AddText(cmd, "pcap", "pcap file prefix of the radio (empty: none; needs wave)", pcap);
         AddText(cmd, "db", "outcome database (SQLite; --db= writes none)", db);
         cmd.AddValue("quiet",
@@ -192,6 +209,31 @@ struct Parameters
             return "--radio=" + radio +
                    ": only the 802.11p channel has a radio (needs "
                    "--channel=wave)";
+        }
+        const bool radioGiven =
+            m_text["txPower"].given || m_text["rxSensitivity"].given || m_text["floor"].given;
+        if (radioGiven && channel != "wave")
+        {
+            return "--txPower, --rxSensitivity and --floor set the 802.11p radio (needs "
+                   "--channel=wave)";
+        }
+        if (!(txPower >= -20.0 && txPower <= 40.0))
+        {
+            return "--txPower must be within [-20, 40] dBm";
+        }
+        if (!(rxSensitivity >= -130.0 && rxSensitivity <= -30.0))
+        {
+            return "--rxSensitivity must be within [-130, -30] dBm";
+        }
+        if (!(floor == -1000.0 || (floor >= -130.0 && floor <= -30.0)))
+        {
+            return "--floor must be -1000 (none) or within [-130, -30] dBm";
+        }
+        if (floor != -1000.0 && radio != "highway")
+        {
+            return "--floor=" + m_text["floor"].text +
+                   ": stock YansWifiChannel has no interference floor (use --radio=highway, "
+                   "or --rxSensitivity, which both channels apply)";
         }
         if (!pcap.empty() && channel != "wave")
         {
@@ -565,6 +607,9 @@ main(int argc, char* argv[])
     MscmHelper mscm;
     mscm.SetChannel(p.channel);
     mscm.GetRadio().SetChannelKind(p.radio);
+    mscm.GetRadio().SetTxPower(p.txPower);
+    mscm.GetRadio().SetRxSensitivity(p.rxSensitivity);
+    mscm.GetRadio().SetInterferenceFloor(p.floor);
     if (!p.pcap.empty())
     {
         mscm.EnablePcap(p.pcap);
@@ -578,6 +623,13 @@ main(int argc, char* argv[])
     if (mscm.GetIdealChannel())
     {
         parameters.AddObject(mscm.GetIdealChannel());
+    }
+    if (mscm.GetDevices().GetN() > 0)
+    {
+        // The radio as built (the options above and any --ns3:: defaults of its classes).
+        Ptr<WifiNetDevice> device = DynamicCast<WifiNetDevice>(mscm.GetDevices().Get(0));
+        parameters.AddObject(device->GetPhy());
+        parameters.AddObject(device->GetChannel());
     }
 
     const RoadGeometry& road = traffic->GetRoad();
@@ -769,8 +821,16 @@ main(int argc, char* argv[])
     }
     std::cout << "predictor " << coordination->GetPredictorName() << ", benefit " << p.benefit
               << ", directions " << p.directions << ", dPred " << p.dPred << " m, channel "
-              << p.channel << "\n"
-              << "knowledge: " << knowledge << "\n"
+              << p.channel << "\n";
+    if (p.channel == "wave")
+    {
+        std::cout << "radio: " << p.radio << " channel, tx " << p.txPower << " dBm, RxSensitivity "
+                  << p.rxSensitivity << " dBm (20 MHz definition), interference floor "
+                  << (p.floor == -1000.0 ? std::string("none")
+                                         : RunParameters::FormatDouble(p.floor) + " dBm")
+                  << "\n";
+    }
+    std::cout << "knowledge: " << knowledge << "\n"
               << "coordinations: " << total << " (" << results.activeAtEnd
               << " still active at the end, not counted)\n"
               << "successful per vehicle-hour: " << ok / vehicleHours << "\n"

@@ -50,7 +50,7 @@ HighwayWifiChannel::GetTypeId()
             .AddAttribute("PropagationDelayModel",
                           "The propagation delay of the channel",
                           StringValue("ns3::PeriodicPropagationDelayModel"),
-                          MakePointerAccessor(&HighwayWifiChannel::m_delay),
+                          MakePointerAccessor(&HighwayWifiChannel::SetPropagationDelayModel),
                           MakePointerChecker<PropagationDelayModel>())
             .AddAttribute("InterferenceFloor",
                           "Signals whose receive power (after RxGain) is below this are not "
@@ -147,6 +147,7 @@ HighwayWifiChannel::DoDispose()
     m_buckets.clear();
     m_loss = nullptr;
     m_delay = nullptr;
+    m_periodicDelay = nullptr;
     Channel::DoDispose();
 }
 
@@ -182,6 +183,7 @@ void
 HighwayWifiChannel::SetPropagationDelayModel(Ptr<PropagationDelayModel> delay)
 {
     m_delay = delay;
+    m_periodicDelay = DynamicCast<PeriodicPropagationDelayModel>(delay);
 }
 
 Ptr<PeriodicPropagationLossModel>
@@ -270,6 +272,7 @@ HighwayWifiChannel::Refresh()
     std::size_t known = m_mobility.size();
     m_mobility.resize(m_phys.size());
     m_x.resize(m_phys.size());
+    m_context.resize(m_phys.size());
     m_minThresholdDbm = std::numeric_limits<double>::infinity();
     m_maxRxGain = -std::numeric_limits<double>::infinity();
     m_maxZ = -std::numeric_limits<double>::infinity();
@@ -299,6 +302,8 @@ HighwayWifiChannel::Refresh()
                             << speed << " m/s, above the MaxSpeed attribute (" << m_maxSpeed
                             << " m/s); raise MaxSpeed");
         m_x[i] = WrapX(position.x);
+        Ptr<WifiNetDevice> device = m_phys[i]->GetDevice();
+        m_context[i] = device && device->GetNode() ? device->GetNode()->GetId() : 0xffffffff;
         std::size_t b = std::min(static_cast<std::size_t>(m_x[i] / m_bucketWidth), nBuckets - 1);
         m_buckets[b].push_back(static_cast<uint32_t>(i));
         m_minThresholdDbm =
@@ -378,6 +383,12 @@ HighwayWifiChannel::Send(Ptr<HighwayWifiPhy> sender, Ptr<const WifiPpdu> ppdu, d
     Vector senderPosition = senderMobility->GetPosition();
     CollectCandidates(WrapX(senderPosition.x), m_range + m_margin);
 
+    // Asked once here rather than by every receiver.
+    Ptr<Transmission> tx = Create<Transmission>();
+    tx->ppdu = ppdu;
+    tx->txVector = ppdu->GetTxVector();
+    tx->duration = ppdu->GetTxDuration();
+
     uint16_t senderChannel = sender->GetChannelNumber();
     for (uint32_t i : m_candidates)
     {
@@ -393,7 +404,9 @@ HighwayWifiChannel::Send(Ptr<HighwayWifiPhy> sender, Ptr<const WifiPpdu> ppdu, d
         }
         ++m_candidatePairs;
         const Ptr<MobilityModel>& receiverMobility = m_mobility[i];
-        Time delay = m_delay->GetDelay(senderMobility, receiverMobility);
+        Time delay = m_periodicDelay ? m_periodicDelay->GetDelay(senderPosition,
+                                                                 receiverMobility->GetPosition())
+                                     : m_delay->GetDelay(senderMobility, receiverMobility);
         double rxPowerDbm = m_loss->CalcRxPower(txPowerDbm, senderMobility, receiverMobility);
         double rxGain = phy->GetRxGain();
         // YansWifiChannel::Receive's test, done here so that a signal it would discard is
@@ -406,46 +419,47 @@ HighwayWifiChannel::Send(Ptr<HighwayWifiPhy> sender, Ptr<const WifiPpdu> ppdu, d
         {
             continue;
         }
-        Ptr<WifiNetDevice> device = phy->GetDevice();
-        uint32_t dstNode = device ? device->GetNode()->GetId() : 0xffffffff;
         ++m_signals;
         m_signalTrace(phy, ppdu, rxPowerDbm);
         if (rxPowerDbm + rxGain < m_interferenceOnly)
         {
             ++m_interferenceSignals;
-            Simulator::ScheduleWithContext(dstNode,
+            Simulator::ScheduleWithContext(m_context[i],
                                            delay,
                                            &HighwayWifiChannel::ReceiveInterference,
                                            phy,
-                                           ppdu,
+                                           tx,
                                            rxPowerDbm);
             continue;
         }
-        Simulator::ScheduleWithContext(dstNode,
+        Simulator::ScheduleWithContext(m_context[i],
                                        delay,
                                        &HighwayWifiChannel::Receive,
                                        phy,
-                                       ppdu,
+                                       tx,
                                        rxPowerDbm);
     }
 }
 
 void
-HighwayWifiChannel::Receive(Ptr<HighwayWifiPhy> phy, Ptr<const WifiPpdu> ppdu, double rxPowerDbm)
+HighwayWifiChannel::Receive(Ptr<HighwayWifiPhy> phy, Ptr<Transmission> tx, double rxPowerDbm)
 {
-    NS_LOG_FUNCTION(phy << ppdu << rxPowerDbm);
+    NS_LOG_FUNCTION(phy << tx->ppdu << rxPowerDbm);
     RxPowerWattPerChannelBand rxPowerW;
     rxPowerW.insert({std::make_pair(0, 0), DbmToW(rxPowerDbm + phy->GetRxGain())});
-    phy->StartReceivePreamble(ppdu, rxPowerW, ppdu->GetTxDuration());
+    phy->StartReceivePreamble(tx->ppdu, rxPowerW, tx->duration);
 }
 
 void
 HighwayWifiChannel::ReceiveInterference(Ptr<HighwayWifiPhy> phy,
-                                        Ptr<const WifiPpdu> ppdu,
+                                        Ptr<Transmission> tx,
                                         double rxPowerDbm)
 {
-    NS_LOG_FUNCTION(phy << ppdu << rxPowerDbm);
-    phy->ReceiveInterference(ppdu, DbmToW(rxPowerDbm + phy->GetRxGain()));
+    NS_LOG_FUNCTION(phy << tx->ppdu << rxPowerDbm);
+    phy->ReceiveInterference(tx->ppdu,
+                             tx->txVector,
+                             tx->duration,
+                             DbmToW(rxPowerDbm + phy->GetRxGain()));
 }
 
 } // namespace ns3

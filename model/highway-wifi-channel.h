@@ -7,7 +7,9 @@
 
 #include "ns3/channel.h"
 #include "ns3/nstime.h"
+#include "ns3/simple-ref-count.h"
 #include "ns3/traced-callback.h"
+#include "ns3/wifi-tx-vector.h"
 
 #include <cstdint>
 #include <vector>
@@ -17,6 +19,7 @@ namespace ns3
 
 class HighwayWifiPhy;
 class MobilityModel;
+class PeriodicPropagationDelayModel;
 class PeriodicPropagationLossModel;
 class PropagationDelayModel;
 class WifiPpdu;
@@ -113,22 +116,33 @@ class HighwayWifiChannel : public Channel
 
   private:
     /**
+     * \brief What every reception of one transmission shares, computed once at the sender
+     * (the stock channel has each receiver ask the PPDU again).
+     */
+    struct Transmission : public SimpleRefCount<Transmission>
+    {
+        Ptr<const WifiPpdu> ppdu; //!< the PPDU
+        WifiTxVector txVector;    //!< its TXVECTOR (interference-only path)
+        Time duration;            //!< its duration on the air
+    };
+
+    /**
      * \brief Starts the reception of a signal at a PHY (what YansWifiChannel::Receive does once
      * its sensitivity test has passed).
      * \param phy the receiving PHY
-     * \param ppdu the PPDU
+     * \param tx the transmission
      * \param rxPowerDbm the receive power before the receive gain [dBm]
      */
-    static void Receive(Ptr<HighwayWifiPhy> phy, Ptr<const WifiPpdu> ppdu, double rxPowerDbm);
+    static void Receive(Ptr<HighwayWifiPhy> phy, Ptr<Transmission> tx, double rxPowerDbm);
 
     /**
      * \brief Hands a signal the receiver cannot detect to its interference tracking only.
      * \param phy the receiving PHY
-     * \param ppdu the PPDU
+     * \param tx the transmission
      * \param rxPowerDbm the receive power before the receive gain [dBm]
      */
     static void ReceiveInterference(Ptr<HighwayWifiPhy> phy,
-                                    Ptr<const WifiPpdu> ppdu,
+                                    Ptr<Transmission> tx,
                                     double rxPowerDbm);
 
     /// \brief Rebuilds the buckets from the mobility models if they may be stale.
@@ -153,33 +167,35 @@ class HighwayWifiChannel : public Channel
      */
     double WrapX(double x) const;
 
-    std::vector<Ptr<HighwayWifiPhy>> m_phys;      //!< PHYs, in the order they were added
-    std::vector<Ptr<MobilityModel>> m_mobility;   //!< their mobility models (at refresh)
-    std::vector<double> m_x;                      //!< their wrapped x (at refresh) [m]
-    std::vector<std::vector<uint32_t>> m_buckets; //!< PHY indices by bucket along x
-    std::vector<uint32_t> m_candidates;           //!< scratch: candidates of one transmission
-    Ptr<PeriodicPropagationLossModel> m_loss;     //!< propagation loss
-    Ptr<PropagationDelayModel> m_delay;           //!< propagation delay
-    double m_length;                              //!< period L along x [m]
-    double m_bucketWidth;                         //!< bucket width [m]
-    double m_margin;                              //!< index margin [m]
-    double m_maxSpeed;                            //!< speed bound [m/s]
-    double m_floor;                               //!< interference floor [dBm]
-    double m_interferenceOnly;                    //!< interference-only threshold [dBm]
-    double m_fadingMargin;                        //!< fading margin [dB]
-    bool m_stale;                                 //!< index must be rebuilt
-    Time m_refreshed;                             //!< time of the last refresh
-    double m_minThresholdDbm;                     //!< min over PHYs of RxSensitivity - RxGain
-    double m_maxRxGain;                           //!< max over PHYs of RxGain [dB]
-    double m_maxZ;                                //!< highest node z at refresh [m]
-    double m_rangeTxPower;                        //!< cache key: transmit power [dBm]
-    double m_rangeThreshold;                      //!< cache key: threshold [dBm]
-    double m_range;                               //!< cached range [m]
-    uint64_t m_transmissions;                     //!< transmissions sent
-    uint64_t m_candidatePairs;                    //!< candidate pairs evaluated
-    uint64_t m_signals;                           //!< signals scheduled
-    uint64_t m_interferenceSignals;               //!< of which as interference only
-    uint64_t m_refreshes;                         //!< index refreshes
+    std::vector<Ptr<HighwayWifiPhy>> m_phys;            //!< PHYs, in the order they were added
+    std::vector<Ptr<MobilityModel>> m_mobility;         //!< their mobility models (at refresh)
+    std::vector<double> m_x;                            //!< their wrapped x (at refresh) [m]
+    std::vector<uint32_t> m_context;                    //!< their node ids (reception context)
+    std::vector<std::vector<uint32_t>> m_buckets;       //!< PHY indices by bucket along x
+    std::vector<uint32_t> m_candidates;                 //!< scratch: candidates of one transmission
+    Ptr<PeriodicPropagationLossModel> m_loss;           //!< propagation loss
+    Ptr<PropagationDelayModel> m_delay;                 //!< propagation delay
+    Ptr<PeriodicPropagationDelayModel> m_periodicDelay; //!< m_delay if periodic, else null
+    double m_length;                                    //!< period L along x [m]
+    double m_bucketWidth;                               //!< bucket width [m]
+    double m_margin;                                    //!< index margin [m]
+    double m_maxSpeed;                                  //!< speed bound [m/s]
+    double m_floor;                                     //!< interference floor [dBm]
+    double m_interferenceOnly;                          //!< interference-only threshold [dBm]
+    double m_fadingMargin;                              //!< fading margin [dB]
+    bool m_stale;                                       //!< index must be rebuilt
+    Time m_refreshed;                                   //!< time of the last refresh
+    double m_minThresholdDbm;                           //!< min over PHYs of RxSensitivity - RxGain
+    double m_maxRxGain;                                 //!< max over PHYs of RxGain [dB]
+    double m_maxZ;                                      //!< highest node z at refresh [m]
+    double m_rangeTxPower;                              //!< cache key: transmit power [dBm]
+    double m_rangeThreshold;                            //!< cache key: threshold [dBm]
+    double m_range;                                     //!< cached range [m]
+    uint64_t m_transmissions;                           //!< transmissions sent
+    uint64_t m_candidatePairs;                          //!< candidate pairs evaluated
+    uint64_t m_signals;                                 //!< signals scheduled
+    uint64_t m_interferenceSignals;                     //!< of which as interference only
+    uint64_t m_refreshes;                               //!< index refreshes
 
     /// Fired for every signal scheduled: receiving PHY, PPDU, receive power before RxGain [dBm]
     TracedCallback<Ptr<const HighwayWifiPhy>, Ptr<const WifiPpdu>, double> m_signalTrace;

@@ -76,14 +76,16 @@ namespace ns3
 {
 
 void
-HighwayWifiPhy::ReceiveInterference(Ptr<const WifiPpdu> ppdu, double rxPowerW)
+HighwayWifiPhy::ReceiveInterference(Ptr<const WifiPpdu> ppdu,
+                                    const WifiTxVector& txVector,
+                                    Time duration,
+                                    double rxPowerW)
 {
-    NS_LOG_FUNCTION(this << ppdu << rxPowerW);
+    NS_LOG_FUNCTION(this << ppdu << duration << rxPowerW);
     // The dummy band of YANS, as YansWifiChannel::Receive builds it.
     RxPowerWattPerChannelBand rxPowersW;
     rxPowersW.insert({std::make_pair(0, 0), rxPowerW});
-    Time duration = ppdu->GetTxDuration();
-    m_interference->Add(ppdu, ppdu->GetTxVector(), duration, rxPowersW);
+    m_interference->Add(ppdu, txVector, duration, rxPowersW);
     // What a failed preamble detection does (PhyEntity::DropPreambleEvent): a signal that
     // outlasts the current busy period may hold the medium busy (the CCA threshold for a PPDU
     // is the CCA sensitivity); without it the MAC would see an idle medium earlier than stock.

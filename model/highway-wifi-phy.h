@@ -51,9 +51,14 @@ class HighwayWifiPhy : public YansWifiPhy
      * busy period, get the CCA check a failed detection gets, as in StartReceivePreamble, but
      * cost no detection event and no drop trace.
      * \param ppdu the PPDU
+     * \param txVector its TXVECTOR
+     * \param duration its duration
      * \param rxPowerW the receive power after RxGain [W]
      */
-    void ReceiveInterference(Ptr<const WifiPpdu> ppdu, double rxPowerW);
+    void ReceiveInterference(Ptr<const WifiPpdu> ppdu,
+                             const WifiTxVector& txVector,
+                             Time duration,
+                             double rxPowerW);
 
   protected:
     void DoDispose() override;

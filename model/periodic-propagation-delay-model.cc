@@ -61,12 +61,17 @@ PeriodicPropagationDelayModel::GetRoadLength() const
 Time
 PeriodicPropagationDelayModel::GetDelay(Ptr<MobilityModel> a, Ptr<MobilityModel> b) const
 {
-    Vector pa = a->GetPosition();
-    Vector pb = b->GetPosition();
+    return GetDelay(a->GetPosition(), b->GetPosition());
+}
+
+Time
+PeriodicPropagationDelayModel::GetDelay(const Vector& pa, const Vector& pb) const
+{
+    // MobilityModel::GetDistanceFrom is CalculateDistance of the two positions.
     double distance;
     if (std::abs(pb.x - pa.x) <= 0.5 * m_length)
     {
-        distance = a->GetDistanceFrom(b);
+        distance = CalculateDistance(pa, pb);
     }
     else
     {

@@ -6,6 +6,7 @@
 #define INTENT_SHARING_PERIODIC_PROPAGATION_DELAY_MODEL_H
 
 #include "ns3/propagation-delay-model.h"
+#include "ns3/vector.h"
 
 namespace ns3
 {
@@ -32,6 +33,15 @@ class PeriodicPropagationDelayModel : public PropagationDelayModel
     ~PeriodicPropagationDelayModel() override;
 
     Time GetDelay(Ptr<MobilityModel> a, Ptr<MobilityModel> b) const override;
+
+    /**
+     * \brief The delay between two positions (the arithmetic of GetDelay, for callers that
+     * already hold both positions).
+     * \param pa the transmitter's position
+     * \param pb the receiver's position
+     * \return the propagation delay
+     */
+    Time GetDelay(const Vector& pa, const Vector& pb) const;
 
     /// \return the period L along x [m]
     double GetRoadLength() const;
