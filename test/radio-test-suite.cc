@@ -24,6 +24,7 @@
 #include "ns3/test.h"
 #include "ns3/wifi-net-device.h"
 #include "ns3/wifi-phy.h"
+#include "ns3/wifi-utils.h"
 
 #include <cmath>
 #include <cstdio>
@@ -35,6 +36,63 @@ using namespace ns3;
 
 namespace
 {
+
+/**
+ * \brief Constant velocity whose position is a function of the time alone.
+ *
+ * ns-3's ConstantVelocityMobilityModel advances its stored position at every query, so its
+ * last digits depend on when it was asked; channels that ask at different times (the highway
+ * channel asks fewer nodes when a floor shrinks its search) would then see positions a few
+ * ulps apart. The vehicles' HighwayMobilityModel, like this one, has no such history.
+ */
+class LinearMobility : public MobilityModel
+{
+  public:
+    /// \return the TypeId
+    static TypeId GetTypeId()
+    {
+        static TypeId tid = TypeId("ns3::IntentSharingTestLinearMobility")
+                                .SetParent<MobilityModel>()
+                                .SetGroupName("IntentSharing");
+        return tid;
+    }
+
+    /**
+     * \param start position at time 0
+     * \param velocity velocity
+     */
+    void Set(const Vector& start, const Vector& velocity)
+    {
+        m_start = start;
+        m_velocity = velocity;
+    }
+
+  private:
+    Vector DoGetPosition() const override
+    {
+        const double t = Simulator::Now().GetSeconds();
+        return Vector(m_start.x + m_velocity.x * t,
+                      m_start.y + m_velocity.y * t,
+                      m_start.z + m_velocity.z * t);
+    }
+
+    void DoSetPosition(const Vector& position) override
+    {
+        const double t = Simulator::Now().GetSeconds();
+        m_start = Vector(position.x - m_velocity.x * t,
+                         position.y - m_velocity.y * t,
+                         position.z - m_velocity.z * t);
+        NotifyCourseChange();
+    }
+
+    Vector DoGetVelocity() const override
+    {
+        return m_velocity;
+    }
+
+    Vector m_start;    //!< position at time 0
+    Vector m_velocity; //!< velocity
+};
 
 /// Ethertype of the test broadcasts (local experimental).
 const uint16_t PROTOCOL = 0x88b5;
@@ -162,6 +220,7 @@ struct Scenario
     double txPower = 10.0;             //!< transmit power [dBm]
     double duration = 4.0;             //!< simulated time [s]
     double floor = -1000.0;            //!< interference floor [dBm]
+    double rxSensitivity = -101.0;     //!< RxSensitivity, 20 MHz definition [dBm]
     double interferenceOnly = -1000.0; //!< highway channel InterferenceOnlyThreshold [dBm]
     double indexMargin = 10.0;         //!< highway channel IndexMargin [m]
     double maxSpeed = 70.0;            //!< highway channel MaxSpeed [m/s]
@@ -180,15 +239,15 @@ struct Scenario
         nodes.Create(this->nodes);
         for (uint32_t i = 0; i < this->nodes; ++i)
         {
-            Ptr<ConstantVelocityMobilityModel> m = CreateObject<ConstantVelocityMobilityModel>();
+            Ptr<LinearMobility> m = CreateObject<LinearMobility>();
             // Spread over the ring with a cluster around the seam; both directions, 6 lanes;
             // speeds up to 45 m/s so that nodes cross the seam and the index goes stale.
             double x = i % 4 == 0 ? std::fmod(length - 150.0 + 23.0 * i, length)
                                   : std::fmod(101.3 * i + 37.0, length);
             uint32_t lane = i % 6;
             double dir = lane < 3 ? 1.0 : -1.0;
-            m->SetPosition(Vector(x, dir * (2.0 + 3.5 * (lane % 3)), 0.0));
-            m->SetVelocity(Vector(dir * (25.0 + (i * 7) % 21), 0.0, 0.0));
+            m->Set(Vector(x, dir * (2.0 + 3.5 * (lane % 3)), 0.0),
+                   Vector(dir * (25.0 + (i * 7) % 21), 0.0, 0.0));
             nodes.Get(i)->AggregateObject(m);
             r.mobility.push_back(m);
         }
@@ -197,6 +256,7 @@ struct Scenario
         wifi.SetRoadLength(length);
         wifi.SetTxPower(txPower);
         wifi.SetInterferenceFloor(floor);
+        wifi.SetRxSensitivity(rxSensitivity);
         wifi.SetInterferenceOnlyThreshold(interferenceOnly);
         wifi.SetChannelAttribute("IndexMargin", DoubleValue(indexMargin));
         wifi.SetChannelAttribute("MaxSpeed", DoubleValue(maxSpeed));
@@ -505,6 +565,56 @@ class InterferenceFloorTestCase : public TestCase
 
 /**
  * \ingroup intent-sharing-tests
+ * \brief The floor is a clean cut: the highway channel with InterferenceFloor F behaves as the
+ * stock channel whose receivers ignore everything below F (RxSensitivity F + 3.01 dB, ns-3's
+ * 20 MHz definition scaled to 10 MHz).
+ */
+class FloorCutTestCase : public TestCase
+{
+  public:
+    FloorCutTestCase()
+        : TestCase("InterferenceFloor F (highway) and RxSensitivity F + 3.01 dB (stock): "
+                   "identical PHY and socket traces")
+    {
+    }
+
+  private:
+    void DoRun() override
+    {
+        Scenario s;
+        s.duration = 2.0;
+        Record all = s.Run("stock");
+        s.floor = -90.0;
+        Record floored = s.Run("highway");
+        s.floor = -1000.0;
+        s.rxSensitivity = -90.0 - RatioToDb(10.0 / 20.0);
+        Record sensitive = s.Run("stock");
+        NS_TEST_ASSERT_MSG_LT(sensitive.drops,
+                              all.drops * 8 / 10,
+                              "the cut removed few signals: not a test of it");
+        NS_TEST_ASSERT_MSG_EQ(floored.socketRx, sensitive.socketRx, "socket receptions differ");
+        NS_TEST_ASSERT_MSG_EQ(floored.lines.size(), sensitive.lines.size(), "trace lengths differ");
+        std::size_t n = std::min(floored.lines.size(), sensitive.lines.size());
+        std::size_t firstDiff = n;
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            if (floored.lines[i] != sensitive.lines[i])
+            {
+                firstDiff = i;
+                break;
+            }
+        }
+        NS_TEST_ASSERT_MSG_EQ(
+            firstDiff,
+            n,
+            "traces differ at event "
+                << firstDiff << ": floor '" << (firstDiff < n ? floored.lines[firstDiff] : "")
+                << "' RxSensitivity '" << (firstDiff < n ? sensitive.lines[firstDiff] : "") << "'");
+    }
+};
+
+/**
+ * \ingroup intent-sharing-tests
  * \brief Undetectable signals as interference only: the same frames decoded, for less work.
  */
 class InterferenceOnlyTestCase : public TestCase
@@ -553,6 +663,7 @@ class RadioTestSuite : public TestSuite
         AddTestCase(new SeamReceptionTestCase, TestCase::QUICK);
         AddTestCase(new ChannelIdentityTestCase, TestCase::QUICK);
         AddTestCase(new InterferenceFloorTestCase, TestCase::QUICK);
+        AddTestCase(new FloorCutTestCase, TestCase::QUICK);
         AddTestCase(new InterferenceOnlyTestCase, TestCase::QUICK);
     }
 };

@@ -45,6 +45,11 @@ done <<'EOF'
 --pcap=trace|needs --channel=wave
 --radio=yans --channel=wave|unknown --radio=yans
 --radio=stock|only the 802.11p channel has a radio
+--floor=-95|needs --channel=wave
+--floor=-95 --channel=wave --radio=stock|has no interference floor
+--floor=-20 --channel=wave|--floor must be -1000 (none) or within
+--rxSensitivity=-200 --channel=wave|--rxSensitivity must be within
+--txPower=23dBm --channel=wave|--txPower=23dBm: not a number
 --quiet=maybe|--quiet=maybe
 --RngRun=3x|--RngRun=3x: not a non-negative integer
 --ns3::HighwayTraffic::CarTimeGap=1.2x|CarTimeGap=1.2x: not a number
