@@ -8,6 +8,7 @@
 #include "periodic-propagation-delay-model.h"
 #include "periodic-propagation-loss-model.h"
 
+#include "ns3/boolean.h"
 #include "ns3/double.h"
 #include "ns3/log.h"
 #include "ns3/mobility-model.h"
@@ -70,6 +71,15 @@ HighwayWifiChannel::GetTypeId()
                           DoubleValue(-1000.0),
                           MakeDoubleAccessor(&HighwayWifiChannel::m_interferenceOnly),
                           MakeDoubleChecker<double>())
+            .AddAttribute("LazyInterference",
+                          "Signals below InterferenceOnlyThreshold that overlap no other signal "
+                          "at their receiver are delivered only if and when a later signal "
+                          "overlaps them there (exact: such a signal changes nothing at a "
+                          "receiver where nothing else is on the air); false delivers each at "
+                          "once",
+                          BooleanValue(true),
+                          MakeBooleanAccessor(&HighwayWifiChannel::m_lazy),
+                          MakeBooleanChecker())
             .AddAttribute("FadingMargin",
                           "When the loss has a random part, receivers whose deterministic power is "
                           "up to this much below their threshold are still evaluated [dB]",
@@ -109,6 +119,8 @@ HighwayWifiChannel::HighwayWifiChannel()
       m_floor(-1000.0),
       m_interferenceOnly(-1000.0),
       m_fadingMargin(13.0),
+      m_lazy(true),
+      m_loneCcaWidth(0),
       m_stale(true),
       m_minThresholdDbm(0.0),
       m_maxRxGain(0.0),
@@ -120,6 +132,8 @@ HighwayWifiChannel::HighwayWifiChannel()
       m_candidatePairs(0),
       m_signals(0),
       m_interferenceSignals(0),
+      m_deferredSignals(0),
+      m_caughtUpSignals(0),
       m_refreshes(0)
 {
     NS_LOG_FUNCTION(this);
@@ -145,6 +159,8 @@ HighwayWifiChannel::DoDispose()
     m_mobility.clear();
     m_phys.clear();
     m_buckets.clear();
+    m_onAir.clear();
+    m_spare.clear();
     m_loss = nullptr;
     m_delay = nullptr;
     m_periodicDelay = nullptr;
@@ -223,6 +239,18 @@ HighwayWifiChannel::GetInterferenceOnlySignals() const
 }
 
 uint64_t
+HighwayWifiChannel::GetDeferredSignals() const
+{
+    return m_deferredSignals;
+}
+
+uint64_t
+HighwayWifiChannel::GetCaughtUpSignals() const
+{
+    return m_caughtUpSignals;
+}
+
+uint64_t
 HighwayWifiChannel::GetRefreshes() const
 {
     return m_refreshes;
@@ -273,6 +301,7 @@ HighwayWifiChannel::Refresh()
     m_mobility.resize(m_phys.size());
     m_x.resize(m_phys.size());
     m_context.resize(m_phys.size());
+    m_loneCcaWidth = 0; // recomputed at the next transmission
     m_minThresholdDbm = std::numeric_limits<double>::infinity();
     m_maxRxGain = -std::numeric_limits<double>::infinity();
     m_maxZ = -std::numeric_limits<double>::infinity();
@@ -389,6 +418,59 @@ HighwayWifiChannel::Send(Ptr<HighwayWifiPhy> sender, Ptr<const WifiPpdu> ppdu, d
     tx->txVector = ppdu->GetTxVector();
     tx->duration = ppdu->GetTxDuration();
 
+    // Lazy interference: what may still be on the air somewhere, and this one's signals.
+    const Time now = Simulator::Now();
+    const bool lazy = m_lazy && m_interferenceOnly > -1000.0;
+    OnAir self;
+    if (lazy)
+    {
+        std::size_t kept = 0;
+        for (std::size_t k = 0; k < m_onAir.size(); ++k)
+        {
+            if (m_onAir[k].lastEnd > now)
+            {
+                if (kept != k)
+                {
+                    std::swap(m_onAir[kept], m_onAir[k]);
+                }
+                ++kept;
+            }
+        }
+        for (std::size_t k = kept; k < m_onAir.size(); ++k)
+        {
+            m_onAir[k].where.clear();
+            m_spare.push_back(std::move(m_onAir[k].where));
+        }
+        m_onAir.resize(kept);
+        m_cursor.assign(kept, 0);
+        if (m_loneCcaWidth != txWidth)
+        {
+            // The CCA threshold PhyEntity::GetCcaIndication applies to a PPDU it cannot
+            // detect (OfdmPhy::GetCcaThreshold scales the CCA sensitivity below 20 MHz), in
+            // the same arithmetic, so that the comparison below is the PHY's own.
+            m_loneCcaW.resize(m_phys.size());
+            for (std::size_t i = 0; i < m_phys.size(); ++i)
+            {
+                const Ptr<HighwayWifiPhy>& phy = m_phys[i];
+                double dbm = phy->GetCcaSensitivityThreshold();
+                if (txWidth < 20)
+                {
+                    const uint16_t bw = std::min(txWidth, phy->GetChannelWidth());
+                    dbm = WToDbm(DbmToW(dbm) * (bw / 20.0));
+                }
+                m_loneCcaW[i] = DbmToW(dbm);
+            }
+            m_loneCcaWidth = txWidth;
+        }
+        if (!m_spare.empty())
+        {
+            self.where = std::move(m_spare.back());
+            m_spare.pop_back();
+        }
+        self.tx = tx;
+        self.lastEnd = now;
+    }
+
     uint16_t senderChannel = sender->GetChannelNumber();
     for (uint32_t i : m_candidates)
     {
@@ -421,7 +503,24 @@ HighwayWifiChannel::Send(Ptr<HighwayWifiPhy> sender, Ptr<const WifiPpdu> ppdu, d
         }
         ++m_signals;
         m_signalTrace(phy, ppdu, rxPowerDbm);
-        if (rxPowerDbm + rxGain < m_interferenceOnly)
+        const bool interferenceOnly = rxPowerDbm + rxGain < m_interferenceOnly;
+        if (lazy)
+        {
+            const Time arrival = now + delay;
+            const Time end = arrival + tx->duration;
+            const bool overlap = CatchUp(i, arrival, end);
+            const bool defer =
+                interferenceOnly && !overlap && DbmToW(rxPowerDbm + rxGain) < m_loneCcaW[i];
+            self.where.push_back({i, arrival, end, rxPowerDbm, defer, arrival, nullptr});
+            self.lastEnd = std::max(self.lastEnd, end);
+            if (defer)
+            {
+                ++m_interferenceSignals;
+                ++m_deferredSignals;
+                continue;
+            }
+        }
+        if (interferenceOnly)
         {
             ++m_interferenceSignals;
             Simulator::ScheduleWithContext(m_context[i],
@@ -429,7 +528,8 @@ HighwayWifiChannel::Send(Ptr<HighwayWifiPhy> sender, Ptr<const WifiPpdu> ppdu, d
                                            &HighwayWifiChannel::ReceiveInterference,
                                            phy,
                                            tx,
-                                           rxPowerDbm);
+                                           rxPowerDbm,
+                                           tx->duration);
             continue;
         }
         Simulator::ScheduleWithContext(m_context[i],
@@ -439,6 +539,68 @@ HighwayWifiChannel::Send(Ptr<HighwayWifiPhy> sender, Ptr<const WifiPpdu> ppdu, d
                                        tx,
                                        rxPowerDbm);
     }
+    if (lazy)
+    {
+        m_onAir.push_back(std::move(self));
+    }
+}
+
+bool
+HighwayWifiChannel::CatchUp(uint32_t phy, Time arrival, Time end)
+{
+    bool overlap = false;
+    const Time now = Simulator::Now();
+    for (std::size_t k = 0; k < m_onAir.size(); ++k)
+    {
+        // The candidates come in ascending index order, and so do the signals of every
+        // transmission on the air: one forward pass over each per transmission.
+        std::vector<Presence>& where = m_onAir[k].where;
+        std::size_t& c = m_cursor[k];
+        while (c < where.size() && where[c].phy < phy)
+        {
+            ++c;
+        }
+        if (c == where.size() || where[c].phy != phy)
+        {
+            continue;
+        }
+        Presence& p = where[c];
+        if (!(p.arrival < end && arrival < p.end))
+        {
+            continue;
+        }
+        overlap = true;
+        // From the moment it starts to matter: the new signal's arrival, or its own if later
+        // (never in the past). Scheduled before the new signal's reception, so at equal times
+        // it comes first, as it would have.
+        const Time start = std::max(p.arrival, arrival);
+        if (p.deferred || start < p.from)
+        {
+            if (p.deferred)
+            {
+                p.deferred = false;
+                ++m_caughtUpSignals;
+            }
+            else
+            {
+                // Caught up already, but from a later moment than this signal needs (it was
+                // sent later and arrives earlier): that delivery has not happened yet.
+                NS_ASSERT(p.from > now);
+                p.delivery->revoked = true;
+            }
+            p.from = start;
+            p.delivery = Create<Revocable>();
+            Simulator::ScheduleWithContext(m_context[phy],
+                                           start - now,
+                                           &HighwayWifiChannel::ReceiveCaughtUp,
+                                           m_phys[phy],
+                                           m_onAir[k].tx,
+                                           p.rxPowerDbm,
+                                           p.end - start,
+                                           p.delivery);
+        }
+    }
+    return overlap;
 }
 
 void
@@ -453,13 +615,27 @@ HighwayWifiChannel::Receive(Ptr<HighwayWifiPhy> phy, Ptr<Transmission> tx, doubl
 void
 HighwayWifiChannel::ReceiveInterference(Ptr<HighwayWifiPhy> phy,
                                         Ptr<Transmission> tx,
-                                        double rxPowerDbm)
+                                        double rxPowerDbm,
+                                        Time duration)
 {
-    NS_LOG_FUNCTION(phy << tx->ppdu << rxPowerDbm);
+    NS_LOG_FUNCTION(phy << tx->ppdu << rxPowerDbm << duration);
     phy->ReceiveInterference(tx->ppdu,
                              tx->txVector,
-                             tx->duration,
+                             duration,
                              DbmToW(rxPowerDbm + phy->GetRxGain()));
+}
+
+void
+HighwayWifiChannel::ReceiveCaughtUp(Ptr<HighwayWifiPhy> phy,
+                                    Ptr<Transmission> tx,
+                                    double rxPowerDbm,
+                                    Time duration,
+                                    Ptr<Revocable> token)
+{
+    if (!token->revoked)
+    {
+        ReceiveInterference(phy, tx, rxPowerDbm, duration);
+    }
 }
 
 } // namespace ns3

@@ -48,6 +48,15 @@ class WifiPpdu;
  * cannot detect to its interference tracking without the preamble detection machinery (an
  * approximation, off by default); FadingMargin widens the candidate range when the loss has
  * a random part (a fade up more than the margin above the deterministic power is then missed).
+ *
+ * LazyInterference (on by default) keeps the interference-only path exact for less work: a
+ * signal on that path that overlaps, at its receiver, no other signal the receiver keeps, and
+ * that alone is below the receiver's CCA sensitivity (scaled to the signal's width as ns-3's
+ * OfdmPhy does: -85 dBm on 10 MHz), is not scheduled at all, because there it changes nothing
+ * (it cannot be detected, cannot hold the medium busy, and no frame's SINR includes it). The
+ * channel remembers it while it is on the air, and when a later transmission reaches that receiver
+ * during it, delivers it first, from that moment, with its remaining duration: every frame and
+ * every CCA decision then sees the same signals, added in the same order, as without the deferral.
  */
 class HighwayWifiChannel : public Channel
 {
@@ -108,6 +117,12 @@ class HighwayWifiChannel : public Channel
     /// \return signals scheduled as interference only so far (included in GetSignals())
     uint64_t GetInterferenceOnlySignals() const;
 
+    /// \return interference-only signals deferred so far (included in the two above)
+    uint64_t GetDeferredSignals() const;
+
+    /// \return deferred signals delivered later, when another signal overlapped them
+    uint64_t GetCaughtUpSignals() const;
+
     /// \return index refreshes so far
     uint64_t GetRefreshes() const;
 
@@ -140,10 +155,62 @@ class HighwayWifiChannel : public Channel
      * \param phy the receiving PHY
      * \param tx the transmission
      * \param rxPowerDbm the receive power before the receive gain [dBm]
+     * \param duration what is left of the signal at the receiver
      */
     static void ReceiveInterference(Ptr<HighwayWifiPhy> phy,
                                     Ptr<Transmission> tx,
-                                    double rxPowerDbm);
+                                    double rxPowerDbm,
+                                    Time duration);
+
+    /// A flag a scheduled delivery checks (ScheduleWithContext returns no EventId).
+    struct Revocable : public SimpleRefCount<Revocable>
+    {
+        bool revoked = false; //!< the delivery must not happen
+    };
+
+    /**
+     * \brief ReceiveInterference unless revoked.
+     * \param phy the receiving PHY
+     * \param tx the transmission
+     * \param rxPowerDbm the receive power before the receive gain [dBm]
+     * \param duration what is left of the signal at the receiver
+     * \param token revokes the delivery
+     */
+    static void ReceiveCaughtUp(Ptr<HighwayWifiPhy> phy,
+                                Ptr<Transmission> tx,
+                                double rxPowerDbm,
+                                Time duration,
+                                Ptr<Revocable> token);
+
+    /// A signal of a transmission still on the air at one receiver.
+    struct Presence
+    {
+        uint32_t phy;            //!< the receiver's index
+        Time arrival;            //!< its first bit at the receiver
+        Time end;                //!< its last bit at the receiver
+        double rxPowerDbm;       //!< receive power before RxGain [dBm]
+        bool deferred;           //!< not delivered (yet): lazy interference
+        Time from;               //!< caught up: delivered from this time on
+        Ptr<Revocable> delivery; //!< caught up: revokes the delivery event
+    };
+
+    /// A transmission that may still be on the air somewhere.
+    struct OnAir
+    {
+        Ptr<Transmission> tx;        //!< the transmission
+        Time lastEnd;                //!< its last bit at its farthest receiver
+        std::vector<Presence> where; //!< its signals, by receiver index ascending
+    };
+
+    /**
+     * \brief Lazy interference at one receiver: delivers what is deferred there and overlaps
+     * [arrival, end), and tells whether anything on the air overlaps it.
+     * \param phy the receiver's index
+     * \param arrival the new signal's first bit at the receiver
+     * \param end its last bit
+     * \return true if another signal the receiver keeps overlaps it
+     */
+    bool CatchUp(uint32_t phy, Time arrival, Time end);
 
     /// \brief Rebuilds the buckets from the mobility models if they may be stale.
     void RefreshIfStale();
@@ -171,6 +238,9 @@ class HighwayWifiChannel : public Channel
     std::vector<Ptr<MobilityModel>> m_mobility;         //!< their mobility models (at refresh)
     std::vector<double> m_x;                            //!< their wrapped x (at refresh) [m]
     std::vector<uint32_t> m_context;                    //!< their node ids (reception context)
+    std::vector<double> m_loneCcaW;                     //!< per PHY: a lone signal this strong [W]
+                                                        //!< sets CCA busy (lazy interference)
+    uint16_t m_loneCcaWidth;                            //!< transmission width of m_loneCcaW
     std::vector<std::vector<uint32_t>> m_buckets;       //!< PHY indices by bucket along x
     std::vector<uint32_t> m_candidates;                 //!< scratch: candidates of one transmission
     Ptr<PeriodicPropagationLossModel> m_loss;           //!< propagation loss
@@ -183,6 +253,10 @@ class HighwayWifiChannel : public Channel
     double m_floor;                                     //!< interference floor [dBm]
     double m_interferenceOnly;                          //!< interference-only threshold [dBm]
     double m_fadingMargin;                              //!< fading margin [dB]
+    bool m_lazy;                                        //!< lazy interference
+    std::vector<OnAir> m_onAir;                         //!< transmissions possibly on the air
+    std::vector<std::size_t> m_cursor;                  //!< scratch: per m_onAir, into where
+    std::vector<std::vector<Presence>> m_spare;         //!< storage of finished transmissions
     bool m_stale;                                       //!< index must be rebuilt
     Time m_refreshed;                                   //!< time of the last refresh
     double m_minThresholdDbm;                           //!< min over PHYs of RxSensitivity - RxGain
@@ -195,6 +269,8 @@ class HighwayWifiChannel : public Channel
     uint64_t m_candidatePairs;                          //!< candidate pairs evaluated
     uint64_t m_signals;                                 //!< signals scheduled
     uint64_t m_interferenceSignals;                     //!< of which as interference only
+    uint64_t m_deferredSignals;                         //!< of which deferred
+    uint64_t m_caughtUpSignals;                         //!< deferred, delivered later
     uint64_t m_refreshes;                               //!< index refreshes
 
     /// Fired for every signal scheduled: receiving PHY, PPDU, receive power before RxGain [dBm]

@@ -16,8 +16,6 @@
 #include "ns3/enum.h"
 #include "ns3/log.h"
 #include "ns3/node.h"
-#include "ns3/packet-socket-address.h"
-#include "ns3/packet-socket-factory.h"
 #include "ns3/packet.h"
 #include "ns3/pointer.h"
 #include "ns3/simulator.h"
@@ -135,7 +133,7 @@ MscmApplication::GetTypeId()
                           MakeTimeAccessor(&MscmApplication::m_maxJitter),
                           MakeTimeChecker(Seconds(0)))
             .AddAttribute("Protocol",
-                          "Packet-socket protocol number of MSCM frames (802.11p)",
+                          "Protocol number (EtherType in the LLC/SNAP header) of MSCM frames (802.11p)",
                           UintegerValue(0x88b5),
                           MakeUintegerAccessor(&MscmApplication::m_protocol),
                           MakeUintegerChecker<uint16_t>())
@@ -191,7 +189,7 @@ MscmApplication::DoDispose()
     m_controller = nullptr;
     m_traffic = nullptr;
     m_ideal = nullptr;
-    m_socket = nullptr;
+    m_device = nullptr;
     m_agent.reset();
     m_lastIntent.reset();
     Application::DoDispose();
@@ -248,19 +246,14 @@ MscmApplication::StartApplication()
     Ptr<Node> node = GetNode();
     NS_ABORT_MSG_IF(node->GetNDevices() == 0,
                     "MscmApplication: vehicle " << m_vehicle << " has no 802.11p device");
-    Ptr<NetDevice> dev = node->GetDevice(0);
-    m_socket = Socket::CreateSocket(node, PacketSocketFactory::GetTypeId());
-    PacketSocketAddress local;
-    local.SetSingleDevice(dev->GetIfIndex());
-    local.SetPhysicalAddress(dev->GetAddress());
-    local.SetProtocol(m_protocol);
-    PacketSocketAddress remote;
-    remote.SetSingleDevice(dev->GetIfIndex());
-    remote.SetPhysicalAddress(dev->GetBroadcast());
-    remote.SetProtocol(m_protocol);
-    NS_ABORT_MSG_IF(m_socket->Bind(local) != 0 || m_socket->Connect(remote) != 0,
-                    "MscmApplication: cannot open the packet socket of vehicle " << m_vehicle);
-    m_socket->SetRecvCallback(MakeCallback(&MscmApplication::HandleRead, this));
+    // Frames of the MSCM protocol number from the vehicle's 802.11p device come straight to
+    // Receive; frames leave through the same device to the broadcast address (the LLC/SNAP
+    // encapsulation of WifiNetDevice::Send, as a packet socket would send them).
+    m_device = node->GetDevice(0);
+    node->RegisterProtocolHandler(MakeCallback(&MscmApplication::Receive, this),
+                                  m_protocol,
+                                  m_device,
+                                  false);
 }
 
 void
@@ -268,10 +261,10 @@ MscmApplication::StopApplication()
 {
     NS_LOG_FUNCTION(this);
     m_running = false;
-    if (m_socket)
+    if (m_device)
     {
-        m_socket->SetRecvCallback(MakeNullCallback<void, Ptr<Socket>>());
-        m_socket->Close();
+        GetNode()->UnregisterProtocolHandler(MakeCallback(&MscmApplication::Receive, this));
+        m_device = nullptr;
     }
     if (m_ideal)
     {
@@ -462,7 +455,7 @@ MscmApplication::Send(const MscmMessage& m)
         m_lastIntent =
             ReceivedIntent::Create(m, m_traffic->GetRoad(), m_traffic->GetState().GetTypes());
     }
-    if (!m_socket)
+    if (!m_device)
     {
         return;
     }
@@ -476,29 +469,30 @@ MscmApplication::Send(const MscmMessage& m)
 void
 MscmApplication::Transmit(Ptr<Packet> packet)
 {
-    if (m_running && m_socket)
+    if (m_running && m_device)
     {
-        m_socket->Send(packet);
+        m_device->Send(packet, m_device->GetBroadcast(), m_protocol);
     }
 }
 
 void
-MscmApplication::HandleRead(Ptr<Socket> socket)
+MscmApplication::Receive(Ptr<NetDevice> device,
+                         Ptr<const Packet> packet,
+                         uint16_t protocol,
+                         const Address& from,
+                         const Address& to,
+                         NetDevice::PacketType type)
 {
-    Ptr<Packet> packet;
-    while ((packet = socket->Recv()))
+    const CoordinationController::Decoded& d = m_controller->Decode(packet);
+    if (!d.message)
     {
-        const CoordinationController::Decoded& d = m_controller->Decode(packet);
-        if (!d.message)
-        {
-            ++m_controller->GetStatistics().malformed;
-            m_dropTrace(m_vehicle, "malformed");
-            NS_LOG_LOGIC("vehicle " << m_vehicle << " drops a malformed packet of "
-                                    << packet->GetSize() << " B");
-            continue;
-        }
-        Deliver(d);
+        ++m_controller->GetStatistics().malformed;
+        m_dropTrace(m_vehicle, "malformed");
+        NS_LOG_LOGIC("vehicle " << m_vehicle << " drops a malformed packet of "
+                                << packet->GetSize() << " B");
+        return;
     }
+    Deliver(d);
 }
 
 void

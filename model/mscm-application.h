@@ -14,7 +14,7 @@
 #include "ns3/nstime.h"
 #include "ns3/ptr.h"
 #include "ns3/random-variable-stream.h"
-#include "ns3/socket.h"
+#include "ns3/net-device.h"
 #include "ns3/traced-callback.h"
 
 #include <memory>
@@ -172,9 +172,23 @@ class MscmApplication : public Application, private MscmAgent::Actions
     MscmAgent::Self GetSelf() const;
     /// \return the current time on the traffic's clock [s]
     double Now() const;
-    /// \brief Socket receive callback.
-    void HandleRead(Ptr<Socket> socket);
-    /// \brief Hands a packet to the socket (after the jitter).
+    /**
+     * \brief Protocol handler of MSCM frames (what a packet socket bound to the protocol
+     * would hand up, without its copy, tags and queue).
+     * \param device the receiving device
+     * \param packet the frame's payload
+     * \param protocol the protocol number
+     * \param from the sender's address
+     * \param to the destination address
+     * \param type the packet type
+     */
+    void Receive(Ptr<NetDevice> device,
+                 Ptr<const Packet> packet,
+                 uint16_t protocol,
+                 const Address& from,
+                 const Address& to,
+                 NetDevice::PacketType type);
+    /// \brief Hands a packet to the device, to the broadcast address (after the jitter).
     void Transmit(Ptr<Packet> packet);
     /// \brief Computes the vehicle's planned trajectory into m_plan.
     void ComputePlan();
@@ -184,7 +198,7 @@ class MscmApplication : public Application, private MscmAgent::Actions
     Ptr<CoordinationController> m_controller;           //!< the run
     Ptr<HighwayTraffic> m_traffic;                      //!< the traffic
     Ptr<IdealMscmChannel> m_ideal;                      //!< ideal channel, or null for 802.11p
-    Ptr<Socket> m_socket;                               //!< packet socket (802.11p)
+    Ptr<NetDevice> m_device;                            //!< the 802.11p device, or null
     uint32_t m_vehicle = 0;                             //!< vehicle identifier
     std::unique_ptr<MscmAgent> m_agent;                 //!< protocol logic
     IntentStore m_store;                                //!< received Intents

@@ -12,6 +12,7 @@
 #include "ns3/packet-socket-address.h"
 #include "ns3/packet-socket-factory.h"
 #include "ns3/pointer.h"
+#include "ns3/socket.h"
 #include "ns3/test.h"
 #include "ns3/wifi-net-device.h"
 #include "ns3/wifi-phy.h"

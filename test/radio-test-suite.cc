@@ -2,6 +2,7 @@
  * SPDX-License-Identifier: GPL-2.0-only
  */
 
+#include "ns3/boolean.h"
 #include "ns3/constant-position-mobility-model.h"
 #include "ns3/constant-velocity-mobility-model.h"
 #include "ns3/double.h"
@@ -29,6 +30,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -136,6 +138,8 @@ struct Record
     uint64_t transmissions = 0;               //!< highway channel: transmissions
     uint64_t refreshes = 0;                   //!< highway channel: index refreshes
     uint64_t interferenceOnly = 0;            //!< highway channel: interference-only signals
+    uint64_t deferred = 0;                    //!< highway channel: of which deferred
+    uint64_t caughtUp = 0;                    //!< highway channel: deferred, delivered later
     double lastRxPowerDbm = NAN;              //!< signal of the last MonitorSnifferRx
     std::map<Mac48Address, uint32_t> nodeOf;  //!< MAC address -> node index
     std::vector<Ptr<MobilityModel>> mobility; //!< mobility per node index
@@ -224,6 +228,8 @@ struct Scenario
     double interferenceOnly = -1000.0; //!< highway channel InterferenceOnlyThreshold [dBm]
     double indexMargin = 10.0;         //!< highway channel IndexMargin [m]
     double maxSpeed = 70.0;            //!< highway channel MaxSpeed [m/s]
+    bool lazy = true;                  //!< highway channel LazyInterference
+    bool staggered = false;            //!< spread the nodes' send times over the period
 
     /**
      * \param kind "stock" or "highway"
@@ -260,10 +266,12 @@ struct Scenario
         wifi.SetInterferenceOnlyThreshold(interferenceOnly);
         wifi.SetChannelAttribute("IndexMargin", DoubleValue(indexMargin));
         wifi.SetChannelAttribute("MaxSpeed", DoubleValue(maxSpeed));
+        wifi.SetChannelAttribute("LazyInterference", BooleanValue(lazy));
         NetDeviceContainer devices = wifi.Install(nodes);
         wifi.AssignStreams(devices, 100);
         PacketSocketHelper sockets;
         sockets.Install(nodes);
+        std::mt19937_64 phases(7); // fixed: the same phases in every run
         for (uint32_t i = 0; i < this->nodes; ++i)
         {
             Ptr<WifiNetDevice> dev = DynamicCast<WifiNetDevice>(devices.Get(i));
@@ -289,9 +297,11 @@ struct Scenario
             r.sockets.push_back(socket);
             socket->SetRecvCallback(
                 Callback<void, Ptr<Socket>>([&r, i](Ptr<Socket> s) { OnSocketRx(&r, i, s); }));
-            // 5 Hz; nodes with the same i % 7 send at the same instant (collisions, backoff).
+            // 5 Hz; nodes with the same i % 7 send at the same instant (collisions, backoff),
+            // or, staggered, at uniform random phases (fixed seed).
             uint32_t size = 100 + (i * 37) % 300;
-            for (double t = 0.1 + 0.003 * (i % 7); t < duration; t += 0.2)
+            const double phase = staggered ? 0.2 * ((phases() >> 11) * 0x1.0p-53) : 0.003 * (i % 7);
+            for (double t = 0.1 + phase; t < duration; t += 0.2)
             {
                 Simulator::Schedule(Seconds(t),
                                     [socket, size]() { socket->Send(Create<Packet>(size)); });
@@ -305,6 +315,8 @@ struct Scenario
             r.transmissions = ch->GetTransmissions();
             r.refreshes = ch->GetRefreshes();
             r.interferenceOnly = ch->GetInterferenceOnlySignals();
+            r.deferred = ch->GetDeferredSignals();
+            r.caughtUp = ch->GetCaughtUpSignals();
         }
         Simulator::Destroy();
         return r;
@@ -651,6 +663,68 @@ class InterferenceOnlyTestCase : public TestCase
 
 /**
  * \ingroup intent-sharing-tests
+ * \brief Lazy interference is exact: the same traces with and without it.
+ */
+class LazyInterferenceTestCase : public TestCase
+{
+  public:
+    LazyInterferenceTestCase()
+        : TestCase("LazyInterference: isolated undetectable signals skipped, the same PHY and "
+                   "socket traces as delivering every one")
+    {
+    }
+
+  private:
+    void DoRun() override
+    {
+        // The seam scenario, and a denser ring at 23 dBm where many signals arrive between the
+        // CCA sensitivity of 10 MHz (-85 dBm) and the preamble detection threshold (-82 dBm):
+        // alone they hold the medium busy, so they must never be deferred.
+        for (int variant = 0; variant < 2; ++variant)
+        {
+            Scenario s;
+            s.interferenceOnly = -82.0;
+            if (variant == 1)
+            {
+                s.length = 2000.0;
+                s.nodes = 120;
+                s.txPower = 23.0;
+                s.duration = 1.0;
+                s.staggered = true;
+            }
+            s.lazy = false;
+            Record eager = s.Run("highway");
+            s.lazy = true;
+            Record lazy = s.Run("highway");
+            const std::string v = "variant " + std::to_string(variant) + ": ";
+            NS_TEST_ASSERT_MSG_EQ(eager.deferred, 0u, v << "deferred without LazyInterference");
+            NS_TEST_ASSERT_MSG_GT(lazy.deferred, 100u, v << "few signals deferred");
+            NS_TEST_ASSERT_MSG_GT(lazy.caughtUp, 10u, v << "no deferred signal was caught up");
+            NS_TEST_ASSERT_MSG_EQ(lazy.socketRx, eager.socketRx, v << "socket receptions differ");
+            NS_TEST_ASSERT_MSG_EQ(lazy.lines.size(),
+                                  eager.lines.size(),
+                                  v << "trace lengths differ");
+            std::size_t n = std::min(lazy.lines.size(), eager.lines.size());
+            std::size_t firstDiff = n;
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                if (lazy.lines[i] != eager.lines[i])
+                {
+                    firstDiff = i;
+                    break;
+                }
+            }
+            NS_TEST_ASSERT_MSG_EQ(firstDiff,
+                                  n,
+                                  v << "traces differ at event " << firstDiff << ": eager '"
+                                    << (firstDiff < n ? eager.lines[firstDiff] : "") << "' lazy '"
+                                    << (firstDiff < n ? lazy.lines[firstDiff] : "") << "'");
+        }
+    }
+};
+
+/**
+ * \ingroup intent-sharing-tests
  * \brief Radio suite.
  */
 class RadioTestSuite : public TestSuite
@@ -664,6 +738,7 @@ class RadioTestSuite : public TestSuite
         AddTestCase(new ChannelIdentityTestCase, TestCase::QUICK);
         AddTestCase(new InterferenceFloorTestCase, TestCase::QUICK);
         AddTestCase(new FloorCutTestCase, TestCase::QUICK);
+        AddTestCase(new LazyInterferenceTestCase, TestCase::QUICK);
         AddTestCase(new InterferenceOnlyTestCase, TestCase::QUICK);
     }
 };
