@@ -98,6 +98,8 @@ struct Result
     uint64_t candidates = 0;          //!< highway channel: candidate pairs evaluated
     uint64_t channelSignals = 0;      //!< highway channel: signals scheduled
     uint64_t interferenceOnly = 0;    //!< highway channel: of which as interference only
+    uint64_t deferred = 0;            //!< highway channel: of which deferred (lazy)
+    uint64_t caughtUp = 0;            //!< highway channel: deferred, delivered later
     double interferenceOnlyDbm = NAN; //!< highway channel: its InterferenceOnlyThreshold
     std::vector<uint64_t> eligible;   //!< PDR: pairs per distance bin at send time
     std::vector<uint64_t> delivered;  //!< PDR: receptions per distance bin
@@ -259,6 +261,8 @@ RunOne(const Parameters& p, const std::string& kind, Result& r)
         r.candidates = ch->GetCandidates();
         r.channelSignals = ch->GetSignals();
         r.interferenceOnly = ch->GetInterferenceOnlySignals();
+        r.deferred = ch->GetDeferredSignals();
+        r.caughtUp = ch->GetCaughtUpSignals();
         DoubleValue threshold;
         ch->GetAttribute("InterferenceOnlyThreshold", threshold);
         r.interferenceOnlyDbm = threshold.Get();
@@ -376,7 +380,9 @@ main(int argc, char* argv[])
                   << std::setprecision(1)
                   << static_cast<double>(h.candidates) / std::max<uint64_t>(h.sent, 1)
                   << " per broadcast, stock: " << h.nodes - 1 << "), " << h.channelSignals
-                  << " signals scheduled (" << h.interferenceOnly << " as interference only)\n";
+                  << " signals (" << h.interferenceOnly << " as interference only, of which "
+                  << h.deferred << " deferred by LazyInterference and " << h.caughtUp
+                  << " of those delivered later)\n";
     }
     if (kinds.size() == 2)
     {
