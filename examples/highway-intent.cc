@@ -628,7 +628,16 @@ main(int argc, char* argv[])
     {
         // The radio as built (the options above and any --ns3:: defaults of its classes).
         Ptr<WifiNetDevice> device = DynamicCast<WifiNetDevice>(mscm.GetDevices().Get(0));
-        parameters.AddObject(device->GetPhy());
+        parameters.AddObject(device->GetPhy(),
+                             {"TxPowerStart",
+                              "TxPowerEnd",
+                              "TxPowerLevels",
+                              "TxGain",
+                              "RxGain",
+                              "RxSensitivity",
+                              "CcaSensitivity",
+                              "CcaEdThreshold",
+                              "RxNoiseFigure"});
         parameters.AddObject(device->GetChannel());
     }
 

@@ -126,7 +126,7 @@ RunParameters::AddOption(const std::string& name, const std::string& value, bool
 }
 
 void
-RunParameters::AddObject(Ptr<const Object> object)
+RunParameters::AddObject(Ptr<const Object> object, const std::set<std::string>& only)
 {
     auto& section = m_sections[object->GetInstanceTypeId().GetName()];
     for (TypeId tid = object->GetInstanceTypeId();; tid = tid.GetParent())
@@ -135,7 +135,7 @@ RunParameters::AddObject(Ptr<const Object> object)
         {
             const TypeId::AttributeInformation info = tid.GetAttribute(i);
             if (!(info.flags & TypeId::ATTR_GET) || !info.accessor->HasGetter() ||
-                info.supportLevel == TypeId::OBSOLETE)
+                info.supportLevel == TypeId::OBSOLETE || (!only.empty() && !only.count(info.name)))
             {
                 continue;
             }

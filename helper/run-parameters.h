@@ -42,8 +42,10 @@ class RunParameters
      * \brief Records every readable attribute of an object (its TypeId and parents), under
      * the object's type name; containers of objects and pointers are left out.
      * \param object the object
+     * \param only if not empty, these attributes only (some getters of ns-3.37's wifi PHY
+     * assert on a 10 MHz channel)
      */
-    void AddObject(Ptr<const Object> object);
+    void AddObject(Ptr<const Object> object, const std::set<std::string>& only = {});
 
     /// \brief Records every GlobalValue.
     void AddGlobalValues();
