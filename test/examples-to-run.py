@@ -11,6 +11,7 @@ cpp_examples = [
     ("highway-intent --length=3000 --duration=60 --warmup=30", "True", "False"),
     ("highway-intent --length=1000 --duration=10 --warmup=5 --channel=wave --predictor=intent-v2x", "True", "False"),
     ("highway-intent --length=1000 --duration=3 --warmup=2 --channel=wave --radio=stock", "True", "False"),
+    ("highway-intent --length=1000 --duration=3 --warmup=2 --channel=wave --rxSensitivity=-92 --floor=-95", "True", "False"),
     ("highway-intent --duration=60 --warmup=30 --predictor=intent", "True", "False"),
     ("highway-intent --duration=60 --warmup=30 --predictor=baseline-ca --scenario=obstacle", "True", "False"),
     ("traffic-benchmark --seconds=10", "True", "False"),
