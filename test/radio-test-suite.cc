@@ -323,6 +323,25 @@ struct Scenario
     }
 };
 
+/**
+ * \param a one run's record
+ * \param b another run's
+ * \return the index of the first trace line where they differ, or the shorter trace's length
+ */
+std::size_t
+FirstDifference(const Record& a, const Record& b)
+{
+    const std::size_t n = std::min(a.lines.size(), b.lines.size());
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (a.lines[i] != b.lines[i])
+        {
+            return i;
+        }
+    }
+    return n;
+}
+
 } // namespace
 
 /**
@@ -521,16 +540,8 @@ class ChannelIdentityTestCase : public TestCase
         NS_TEST_ASSERT_MSG_GT(stock.drops, 100u, "no collisions or weak signals exercised");
         NS_TEST_ASSERT_MSG_EQ(highway.socketRx, stock.socketRx, "socket receptions differ");
         NS_TEST_ASSERT_MSG_EQ(highway.lines.size(), stock.lines.size(), "trace lengths differ");
-        std::size_t n = std::min(highway.lines.size(), stock.lines.size());
-        std::size_t firstDiff = n;
-        for (std::size_t i = 0; i < n; ++i)
-        {
-            if (highway.lines[i] != stock.lines[i])
-            {
-                firstDiff = i;
-                break;
-            }
-        }
+        const std::size_t n = std::min(highway.lines.size(), stock.lines.size());
+        const std::size_t firstDiff = FirstDifference(highway, stock);
         NS_TEST_ASSERT_MSG_EQ(firstDiff,
                               n,
                               "traces differ at event "
@@ -606,16 +617,8 @@ class FloorCutTestCase : public TestCase
                               "the cut removed few signals: not a test of it");
         NS_TEST_ASSERT_MSG_EQ(floored.socketRx, sensitive.socketRx, "socket receptions differ");
         NS_TEST_ASSERT_MSG_EQ(floored.lines.size(), sensitive.lines.size(), "trace lengths differ");
-        std::size_t n = std::min(floored.lines.size(), sensitive.lines.size());
-        std::size_t firstDiff = n;
-        for (std::size_t i = 0; i < n; ++i)
-        {
-            if (floored.lines[i] != sensitive.lines[i])
-            {
-                firstDiff = i;
-                break;
-            }
-        }
+        const std::size_t n = std::min(floored.lines.size(), sensitive.lines.size());
+        const std::size_t firstDiff = FirstDifference(floored, sensitive);
         NS_TEST_ASSERT_MSG_EQ(
             firstDiff,
             n,
@@ -704,16 +707,8 @@ class LazyInterferenceTestCase : public TestCase
             NS_TEST_ASSERT_MSG_EQ(lazy.lines.size(),
                                   eager.lines.size(),
                                   v << "trace lengths differ");
-            std::size_t n = std::min(lazy.lines.size(), eager.lines.size());
-            std::size_t firstDiff = n;
-            for (std::size_t i = 0; i < n; ++i)
-            {
-                if (lazy.lines[i] != eager.lines[i])
-                {
-                    firstDiff = i;
-                    break;
-                }
-            }
+            const std::size_t n = std::min(lazy.lines.size(), eager.lines.size());
+            const std::size_t firstDiff = FirstDifference(lazy, eager);
             NS_TEST_ASSERT_MSG_EQ(firstDiff,
                                   n,
                                   v << "traces differ at event " << firstDiff << ": eager '"
