@@ -132,11 +132,12 @@ MscmApplication::GetTypeId()
                           TimeValue(MilliSeconds(10)),
                           MakeTimeAccessor(&MscmApplication::m_maxJitter),
                           MakeTimeChecker(Seconds(0)))
-            .AddAttribute("Protocol",
-                          "Protocol number (EtherType in the LLC/SNAP header) of MSCM frames (802.11p)",
-                          UintegerValue(0x88b5),
-                          MakeUintegerAccessor(&MscmApplication::m_protocol),
-                          MakeUintegerChecker<uint16_t>())
+            .AddAttribute(
+                "Protocol",
+                "Protocol number (EtherType in the LLC/SNAP header) of MSCM frames (802.11p)",
+                UintegerValue(0x88b5),
+                MakeUintegerAccessor(&MscmApplication::m_protocol),
+                MakeUintegerChecker<uint16_t>())
             .AddTraceSource("Tx",
                             "A message was sent",
                             MakeTraceSourceAccessor(&MscmApplication::m_txTrace),
@@ -488,8 +489,8 @@ MscmApplication::Receive(Ptr<NetDevice> device,
     {
         ++m_controller->GetStatistics().malformed;
         m_dropTrace(m_vehicle, "malformed");
-        NS_LOG_LOGIC("vehicle " << m_vehicle << " drops a malformed packet of "
-                                << packet->GetSize() << " B");
+        NS_LOG_LOGIC("vehicle " << m_vehicle << " drops a malformed packet of " << packet->GetSize()
+                                << " B");
         return;
     }
     Deliver(d);

@@ -11,10 +11,10 @@
 #include "mscm-message.h"
 
 #include "ns3/application.h"
+#include "ns3/net-device.h"
 #include "ns3/nstime.h"
 #include "ns3/ptr.h"
 #include "ns3/random-variable-stream.h"
-#include "ns3/net-device.h"
 #include "ns3/traced-callback.h"
 
 #include <memory>
