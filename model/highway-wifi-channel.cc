@@ -424,44 +424,8 @@ HighwayWifiChannel::Send(Ptr<HighwayWifiPhy> sender, Ptr<const WifiPpdu> ppdu, d
     OnAir self;
     if (lazy)
     {
-        std::size_t kept = 0;
-        for (std::size_t k = 0; k < m_onAir.size(); ++k)
-        {
-            if (m_onAir[k].lastEnd > now)
-            {
-                if (kept != k)
-                {
-                    std::swap(m_onAir[kept], m_onAir[k]);
-                }
-                ++kept;
-            }
-        }
-        for (std::size_t k = kept; k < m_onAir.size(); ++k)
-        {
-            m_onAir[k].where.clear();
-            m_spare.push_back(std::move(m_onAir[k].where));
-        }
-        m_onAir.resize(kept);
-        m_cursor.assign(kept, 0);
-        if (m_loneCcaWidth != txWidth)
-        {
-            // The CCA threshold PhyEntity::GetCcaIndication applies to a PPDU it cannot
-            // detect (OfdmPhy::GetCcaThreshold scales the CCA sensitivity below 20 MHz), in
-            // the same arithmetic, so that the comparison below is the PHY's own.
-            m_loneCcaW.resize(m_phys.size());
-            for (std::size_t i = 0; i < m_phys.size(); ++i)
-            {
-                const Ptr<HighwayWifiPhy>& phy = m_phys[i];
-                double dbm = phy->GetCcaSensitivityThreshold();
-                if (txWidth < 20)
-                {
-                    const uint16_t bw = std::min(txWidth, phy->GetChannelWidth());
-                    dbm = WToDbm(DbmToW(dbm) * (bw / 20.0));
-                }
-                m_loneCcaW[i] = DbmToW(dbm);
-            }
-            m_loneCcaWidth = txWidth;
-        }
+        ForgetEnded(now);
+        UpdateLoneCca(txWidth);
         if (!m_spare.empty())
         {
             self.where = std::move(m_spare.back());
@@ -504,6 +468,10 @@ HighwayWifiChannel::Send(Ptr<HighwayWifiPhy> sender, Ptr<const WifiPpdu> ppdu, d
         ++m_signals;
         m_signalTrace(phy, ppdu, rxPowerDbm);
         const bool interferenceOnly = rxPowerDbm + rxGain < m_interferenceOnly;
+        if (interferenceOnly)
+        {
+            ++m_interferenceSignals;
+        }
         if (lazy)
         {
             const Time arrival = now + delay;
@@ -515,14 +483,12 @@ HighwayWifiChannel::Send(Ptr<HighwayWifiPhy> sender, Ptr<const WifiPpdu> ppdu, d
             self.lastEnd = std::max(self.lastEnd, end);
             if (defer)
             {
-                ++m_interferenceSignals;
                 ++m_deferredSignals;
                 continue;
             }
         }
         if (interferenceOnly)
         {
-            ++m_interferenceSignals;
             Simulator::ScheduleWithContext(m_context[i],
                                            delay,
                                            &HighwayWifiChannel::ReceiveInterference,
@@ -543,6 +509,57 @@ HighwayWifiChannel::Send(Ptr<HighwayWifiPhy> sender, Ptr<const WifiPpdu> ppdu, d
     {
         m_onAir.push_back(std::move(self));
     }
+}
+
+void
+HighwayWifiChannel::ForgetEnded(Time now)
+{
+    // Keep, in their order, the transmissions still on the air at some receiver; the storage
+    // of the others is reused.
+    std::size_t kept = 0;
+    for (std::size_t k = 0; k < m_onAir.size(); ++k)
+    {
+        if (m_onAir[k].lastEnd > now)
+        {
+            if (kept != k)
+            {
+                std::swap(m_onAir[kept], m_onAir[k]);
+            }
+            ++kept;
+        }
+    }
+    for (std::size_t k = kept; k < m_onAir.size(); ++k)
+    {
+        m_onAir[k].where.clear();
+        m_spare.push_back(std::move(m_onAir[k].where));
+    }
+    m_onAir.resize(kept);
+    m_cursor.assign(kept, 0);
+}
+
+void
+HighwayWifiChannel::UpdateLoneCca(uint16_t txWidth)
+{
+    if (m_loneCcaWidth == txWidth)
+    {
+        return;
+    }
+    // The CCA threshold PhyEntity::GetCcaIndication applies to a PPDU it cannot detect
+    // (OfdmPhy::GetCcaThreshold scales the CCA sensitivity below 20 MHz), in the same
+    // arithmetic, so that the comparison in Send is the PHY's own.
+    m_loneCcaW.resize(m_phys.size());
+    for (std::size_t i = 0; i < m_phys.size(); ++i)
+    {
+        const Ptr<HighwayWifiPhy>& phy = m_phys[i];
+        double dbm = phy->GetCcaSensitivityThreshold();
+        if (txWidth < 20)
+        {
+            const uint16_t bw = std::min(txWidth, phy->GetChannelWidth());
+            dbm = WToDbm(DbmToW(dbm) * (bw / 20.0));
+        }
+        m_loneCcaW[i] = DbmToW(dbm);
+    }
+    m_loneCcaWidth = txWidth;
 }
 
 bool

@@ -111,10 +111,12 @@ class HighwayWifiChannel : public Channel
     /// \return (transmission, candidate PHY) pairs whose loss was evaluated so far
     uint64_t GetCandidates() const;
 
-    /// \return signals scheduled for reception so far
+    /// \return signals that passed the receivers' tests so far (scheduled, or deferred by
+    /// LazyInterference)
     uint64_t GetSignals() const;
 
-    /// \return signals scheduled as interference only so far (included in GetSignals())
+    /// \return signals on the interference-only path so far, deferred ones included
+    /// (included in GetSignals())
     uint64_t GetInterferenceOnlySignals() const;
 
     /// \return interference-only signals deferred so far (included in the two above)
@@ -211,6 +213,20 @@ class HighwayWifiChannel : public Channel
      * \return true if another signal the receiver keeps overlaps it
      */
     bool CatchUp(uint32_t phy, Time arrival, Time end);
+
+    /**
+     * \brief Lazy interference: drops the transmissions no longer on the air anywhere and
+     * rewinds the per-transmission cursors of CatchUp.
+     * \param now the current time
+     */
+    void ForgetEnded(Time now);
+
+    /**
+     * \brief Lazy interference: the per-PHY power at which a lone signal of this width holds
+     * the medium busy, recomputed when the width or the PHYs change.
+     * \param txWidth the transmission's channel width [MHz]
+     */
+    void UpdateLoneCca(uint16_t txWidth);
 
     /// \brief Rebuilds the buckets from the mobility models if they may be stale.
     void RefreshIfStale();
