@@ -77,6 +77,7 @@ set(intent_sharing_sources
     model/outputs/abstract-channel-metrics-probe.cc
     model/outputs/outcome-database.cc
     model/outputs/log-histogram.cc
+    model/outputs/fleet-statistics.cc
     model/outputs/channel-metrics.cc
     model/outputs/stack-channel-metrics-probe.cc
     helper/run-parameters.cc
@@ -139,6 +140,7 @@ set(intent_sharing_headers
     model/outputs/abstract-channel-metrics-probe.h
     model/outputs/outcome-database.h
     model/outputs/log-histogram.h
+    model/outputs/fleet-statistics.h
     model/outputs/channel-metrics.h
     model/outputs/stack-channel-metrics-probe.h
     helper/run-parameters.h
@@ -165,6 +167,7 @@ set(intent_sharing_test_sources
     test/propagation-test-suite.cc
     test/outcome-database-test-suite.cc
     test/channel-metrics-test-suite.cc
+    test/penetration-test-suite.cc
     test/perception-test-suite.cc
 )
 

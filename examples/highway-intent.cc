@@ -105,6 +105,8 @@ struct Parameters
     double warmup = 120.0;                 //!< warm-up [s]
     double length = 5000.0;                //!< road length [m]
     double truckShare = 0.2;               //!< share of trucks
+    double penetration = 1.0;              //!< share of vehicles with the MSCM service
+    double truckPenetration = 1.0;         //!< share of trucks with it (default: penetration)
     std::string predictor = "baseline";    //!< baseline | baseline-ca | intent | intent-v2x
     double dPred = 500.0;                  //!< intent window ahead [m]
     std::string benefit = "own-gain";      //!< own-gain | full-incentive
@@ -134,6 +136,16 @@ struct Parameters
         AddNumber(cmd, "warmup", "warm-up before measuring [s]", warmup);
         AddNumber(cmd, "length", "road length [m] (the obstacle is at half of it)", length);
         AddNumber(cmd, "truckShare", "share of trucks", truckShare);
+        AddNumber(cmd,
+                  "penetration",
+                  "share of the vehicles equipped with the MSCM service, within [0, 1]; the "
+                  "others send nothing and are neither HV nor RV",
+                  penetration);
+        AddNumber(cmd,
+                  "truckPenetration",
+                  "share of the trucks equipped, within [0, 1] (default: --penetration, which "
+                  "then sets the cars' share only)",
+                  truckPenetration);
         AddText(cmd, "predictor", "baseline, baseline-ca, intent or intent-v2x", predictor);
         AddNumber(cmd, "dPred", "intent predictor window ahead of the ego [m]", dPred);
         AddText(cmd, "benefit", "own-gain or full-incentive", benefit);
@@ -259,6 +271,20 @@ struct Parameters
         if (!(truckShare >= 0.0 && truckShare <= 1.0))
         {
             return "--truckShare must be within [0, 1]";
+        }
+        if (!(penetration >= 0.0 && penetration <= 1.0))
+        {
+            return "--penetration=" + m_text["penetration"].text +
+                   ": the equipped share must be within [0, 1]";
+        }
+        if (!m_text["truckPenetration"].given)
+        {
+            truckPenetration = penetration;
+        }
+        if (!(truckPenetration >= 0.0 && truckPenetration <= 1.0))
+        {
+            return "--truckPenetration=" + m_text["truckPenetration"].text +
+                   ": the equipped share must be within [0, 1]";
         }
         CoordinationController::Predictor pr;
         if (!CoordinationController::ParsePredictor(predictor, pr))
@@ -642,6 +668,22 @@ CheckMemory(const Parameters& p)
     return os.str();
 }
 
+/// \param c a vehicle class \return its name in the database (car, truck, obstacle)
+const char*
+VehicleClassName(VehicleParams::Class c)
+{
+    switch (c)
+    {
+    case VehicleParams::CAR:
+        return "car";
+    case VehicleParams::TRUCK:
+        return "truck";
+    case VehicleParams::OBSTACLE:
+        return "obstacle";
+    }
+    return "unknown";
+}
+
 /// Traffic figures per lane after the warm-up.
 struct LaneStats
 {
@@ -866,6 +908,7 @@ main(int argc, char* argv[])
     coordination->Install(traffic);
     MscmHelper mscm;
     mscm.SetChannel(p.channel);
+    mscm.SetPenetration(p.penetration, p.truckPenetration);
     mscm.GetRadio().SetChannelKind(p.radio);
     mscm.GetRadio().SetTxPower(p.txPower);
     mscm.GetRadio().SetDataRate(p.dataRate);
@@ -932,11 +975,21 @@ main(int argc, char* argv[])
     Ptr<ChannelMetrics> channelMetrics;
     Ptr<StackChannelMetricsProbe> channelProbe;
     Ptr<AbstractChannelMetricsProbe> abstractProbe;
-    if (p.channel == "wave" && p.channelMetrics && mscm.GetDevices().GetN() > 0)
+    if (p.channel == "wave" && p.channelMetrics && mscm.GetDevices().GetN() > 0 && apps.GetN() > 0)
     {
         channelMetrics = CreateObject<ChannelMetrics>();
         channelMetrics->SetWindow(Seconds(p.warmup), Seconds(p.warmup + p.duration));
         channelMetrics->SetNodeCount(vehicles.GetN());
+        if (!mscm.GetEquipped().empty())
+        {
+            // Mixed fleet: the busy ratio of the nodes with a radio only.
+            std::vector<uint32_t> stations;
+            for (uint32_t k = 0; k < mscm.GetDevices().GetN(); ++k)
+            {
+                stations.push_back(mscm.GetDevices().Get(k)->GetNode()->GetId());
+            }
+            channelMetrics->SetStations(stations);
+        }
         if (Ptr<AbstractWifiChannel> abstract =
                 DynamicCast<AbstractWifiChannel>(mscm.GetRadio().GetChannel()))
         {
@@ -967,6 +1020,25 @@ main(int argc, char* argv[])
     traffic->TraceConnectWithoutContext("Step", MakeCallback(&LaneStats::Sample, &stats));
     traffic->TraceConnectWithoutContext("LaneChange",
                                         MakeCallback(&LaneStats::LaneChanged, &stats));
+    // Mixed fleets: the same figures per class and equipment.
+    FleetStatistics fleet(traffic->GetState(), mscm.GetEquipped());
+    traffic->TraceConnectWithoutContext(
+        "Step",
+        Callback<void, Ptr<const HighwayTraffic>>([&stats, &fleet](Ptr<const HighwayTraffic> t) {
+            if (stats.measuring)
+            {
+                fleet.Sample(t->GetState());
+            }
+        }));
+    traffic->TraceConnectWithoutContext(
+        "LaneChange",
+        Callback<void, uint32_t, uint32_t, uint32_t, uint32_t, bool>(
+            [&stats, &fleet](uint32_t id, uint32_t, uint32_t, uint32_t, bool) {
+                if (stats.measuring)
+                {
+                    fleet.CountLaneChange(id);
+                }
+            }));
     Progress progress;
     progress.start = wallStart;
     progress.last = std::chrono::steady_clock::now();
@@ -1022,6 +1094,12 @@ main(int argc, char* argv[])
     run.length = p.length;
     run.vehicles = cars + trucks;
     run.vehicleHours = vehicleHours;
+    run.penetration = p.penetration;
+    run.truckPenetration = p.truckPenetration;
+    for (uint32_t id = 0; id < st.GetN(); ++id)
+    {
+        run.equipped += !st.GetParams(st.IndexOf(id)).IsObstacle() && mscm.IsEquipped(id);
+    }
     run.ns3Version = RunParameters::GetNs3Version();
     run.moduleVersion = RunParameters::GetModuleVersion();
     run.parameters = parameters.ToJson();
@@ -1114,6 +1192,27 @@ main(int argc, char* argv[])
         lane.laneChangesIn = stats.changesIn[gl];
         results.lanes.push_back(lane);
     }
+    for (uint32_t id = 0; id < st.GetN(); ++id)
+    {
+        const VehicleParams& vp = st.GetParams(st.IndexOf(id));
+        OutcomeDatabase::Vehicle v;
+        v.id = id;
+        v.className = VehicleClassName(vp.vehicleClass);
+        v.equipped = !vp.IsObstacle() && mscm.IsEquipped(id);
+        v.desiredSpeed = vp.IsObstacle() ? 0.0 : st.GetDesiredSpeed(st.IndexOf(id)) * 3.6;
+        results.vehicles.push_back(v);
+    }
+    for (const FleetStatistics::Group& g : fleet.GetGroups())
+    {
+        OutcomeDatabase::Fleet f;
+        f.className = VehicleClassName(g.vehicleClass);
+        f.equipped = g.equipped;
+        f.vehicles = g.vehicles;
+        f.vehicleHours = g.VehicleHours(traffic->GetTimeStep().GetSeconds());
+        f.meanSpeed = g.MeanSpeed() * 3.6;
+        f.laneChanges = g.laneChanges;
+        results.fleet.push_back(f);
+    }
     results.messages = coordination->GetMessageStatistics();
     results.warmupMessages = warmupMessages;
     results.laneChanges = traffic->GetLaneChangeCount();
@@ -1163,6 +1262,21 @@ main(int argc, char* argv[])
     {
         std::cout << std::setw(9) << lane.direction << std::setw(5) << lane.lane << std::setw(19)
                   << lane.meanSpeed << std::setw(14) << lane.flow << "\n";
+    }
+    if (!mscm.GetEquipped().empty())
+    {
+        std::cout << "equipped: " << run.equipped << " of " << cars + trucks << " vehicles ("
+                  << 100.0 * run.equipped / std::max(1U, cars + trucks) << " %; penetration "
+                  << RunParameters::FormatDouble(p.penetration) << ", trucks "
+                  << RunParameters::FormatDouble(p.truckPenetration) << ")\n"
+                  << "class  equipped  vehicles  mean speed [km/h]  lane changes/veh-h\n";
+        for (const OutcomeDatabase::Fleet& f : results.fleet)
+        {
+            std::cout << std::setw(5) << f.className << std::setw(10) << (f.equipped ? "yes" : "no")
+                      << std::setw(10) << f.vehicles << std::setw(19) << f.meanSpeed
+                      << std::setw(20) << (f.vehicleHours > 0 ? f.laneChanges / f.vehicleHours : 0)
+                      << "\n";
+        }
     }
     std::cout << "lane changes per vehicle-hour: " << results.laneChanges / vehicleHours << "\n"
               << "overlaps (vehicle pairs of a lane, over every step since the start; must be 0): "

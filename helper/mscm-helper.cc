@@ -9,6 +9,7 @@
 #include "ns3/mscm-application.h"
 #include "ns3/net-device-mscm-transport.h"
 #include "ns3/packet-socket-helper.h"
+#include "ns3/random-variable-stream.h"
 
 namespace ns3
 {
@@ -56,6 +57,17 @@ MscmHelper::SetIdealChannelAttribute(const std::string& name, const AttributeVal
     m_idealFactory.Set(name, value);
 }
 
+void
+MscmHelper::SetPenetration(double carShare, double truckShare)
+{
+    NS_ABORT_MSG_UNLESS(carShare >= 0.0 && carShare <= 1.0 && truckShare >= 0.0 &&
+                            truckShare <= 1.0,
+                        "MscmHelper::SetPenetration: shares " << carShare << ", " << truckShare
+                                                              << " outside [0, 1]");
+    m_carShare = carShare;
+    m_truckShare = truckShare;
+}
+
 std::string
 MscmHelper::CheckConfiguration(Time step) const
 {
@@ -73,9 +85,27 @@ void
 MscmHelper::InstallRadio(Ptr<CoordinationController> controller, NodeContainer vehicles)
 {
     m_radio.SetRoadLength(controller->GetTraffic()->GetRoad().GetLength());
-    m_devices = m_radio.Install(vehicles);
+    // Equipped vehicles and obstacles (whose devices never transmit) have a radio.
+    const TrafficState& st = controller->GetTraffic()->GetState();
+    NodeContainer radios;
+    for (uint32_t id = 0; id < vehicles.GetN(); ++id)
+    {
+        if (IsEquipped(id) || st.GetParams(st.IndexOf(id)).IsObstacle())
+        {
+            radios.Add(vehicles.Get(id));
+        }
+    }
+    m_devices = m_radio.Install(radios);
+    m_deviceOf.assign(vehicles.GetN(), nullptr);
+    for (uint32_t k = 0, id = 0; id < vehicles.GetN(); ++id)
+    {
+        if (k < radios.GetN() && radios.Get(k) == vehicles.Get(id))
+        {
+            m_deviceOf[id] = m_devices.Get(k++);
+        }
+    }
     PacketSocketHelper sockets;
-    sockets.Install(vehicles);
+    sockets.Install(radios);
     if (m_pcapPrefix.empty())
     {
         return;
@@ -86,8 +116,31 @@ MscmHelper::InstallRadio(Ptr<CoordinationController> controller, NodeContainer v
     }
     for (uint32_t v : m_pcapVehicles)
     {
-        NS_ABORT_MSG_IF(v >= m_devices.GetN(), "MscmHelper: no vehicle " << v << " for pcap");
-        m_radio.EnablePcap(m_pcapPrefix, NetDeviceContainer(m_devices.Get(v)));
+        NS_ABORT_MSG_IF(!GetDevice(v), "MscmHelper: no radio on vehicle " << v << " for pcap");
+        m_radio.EnablePcap(m_pcapPrefix, NetDeviceContainer(GetDevice(v)));
+    }
+}
+
+void
+MscmHelper::DrawEquipped(const TrafficState& st)
+{
+    m_equipped.clear();
+    if (m_carShare >= 1.0 && m_truckShare >= 1.0)
+    {
+        return; // every vehicle: nothing drawn
+    }
+    Ptr<UniformRandomVariable> u = CreateObject<UniformRandomVariable>();
+    u->SetStream(m_equipmentStream);
+    m_equipped.assign(st.GetN(), 0);
+    for (uint32_t id = 0; id < st.GetN(); ++id)
+    {
+        const VehicleParams& p = st.GetParams(st.IndexOf(id));
+        if (p.IsObstacle())
+        {
+            continue;
+        }
+        const double share = p.vehicleClass == VehicleParams::TRUCK ? m_truckShare : m_carShare;
+        m_equipped[id] = u->GetValue() < share ? 1 : 0;
     }
 }
 
@@ -101,8 +154,11 @@ MscmHelper::Install(Ptr<CoordinationController> controller, NodeContainer vehicl
                                             << controller->GetTraffic()->GetNVehicles()
                                             << " vehicles");
     m_devices = NetDeviceContainer();
+    m_deviceOf.clear();
     m_ideal = nullptr;
     Ptr<HighwayTraffic> traffic = controller->GetTraffic();
+    DrawEquipped(traffic->GetState());
+    controller->SetEquipped(m_equipped);
     m_decoder = CreateObject<MscmDecoder>();
     m_decoder->SetRoad(traffic->GetRoad(),
                        traffic->GetState().GetTypes(),
@@ -123,7 +179,7 @@ MscmHelper::Install(Ptr<CoordinationController> controller, NodeContainer vehicl
         // An obstacle is a stopped object, not a vehicle with an MSCM service: no
         // application, so no Intents and no answers (its node keeps its radio device, which
         // never transmits, so that devices and nodes stay indexed by vehicle identifier).
-        if (st.GetParams(st.IndexOf(id)).IsObstacle())
+        if (st.GetParams(st.IndexOf(id)).IsObstacle() || !IsEquipped(id))
         {
             continue;
         }
@@ -152,8 +208,8 @@ MscmHelper::CreateTransport(uint32_t id)
     {
         Ptr<NetDeviceMscmTransport> device =
             m_deviceTransportFactory.Create<NetDeviceMscmTransport>();
-        device->SetDevice(m_devices.Get(id));
-        m_decoder->RegisterStation(id, m_devices.Get(id)->GetAddress());
+        device->SetDevice(m_deviceOf[id]);
+        m_decoder->RegisterStation(id, m_deviceOf[id]->GetAddress());
         transport = device;
     }
     transport->Setup(id, m_decoder);

@@ -102,6 +102,49 @@ class MscmHelper
     void EnablePcap(const std::string& prefix, const std::vector<uint32_t>& vehicles = {});
 
     /**
+     * \brief Mixed fleets: the share of the vehicles that carry the MSCM service (one
+     * application and one radio each); the others send and receive nothing and are neither
+     * HV nor RV. Install draws, in identifier order, one uniform number u per vehicle that is
+     * not an obstacle from its own stream (SetEquipmentStream), and equips the vehicle if
+     * u < the share of its class. The same seed therefore nests the equipped fleets of
+     * different shares (the 25 % fleet is part of the 50 % one). With both shares 1 (the
+     * default) nothing is drawn and every vehicle is equipped, as without this call.
+     * \param carShare share of the cars, in [0, 1]
+     * \param truckShare share of the trucks, in [0, 1]
+     */
+    void SetPenetration(double carShare, double truckShare);
+
+    /// \param share share of every vehicle class, in [0, 1] (SetPenetration(share, share))
+    void SetPenetration(double share)
+    {
+        SetPenetration(share, share);
+    }
+
+    /// \param stream the random stream of the equipment draw (default 999)
+    void SetEquipmentStream(int64_t stream)
+    {
+        m_equipmentStream = stream;
+    }
+
+    /**
+     * \return by vehicle identifier, 1 if the last Install equipped it (empty if every
+     * vehicle is: both shares 1); obstacles are 0 once anything is drawn
+     */
+    const std::vector<uint8_t>& GetEquipped() const
+    {
+        return m_equipped;
+    }
+
+    /**
+     * \param id vehicle identifier
+     * \return true if the last Install equipped it (an obstacle only when nothing was drawn)
+     */
+    bool IsEquipped(uint32_t id) const
+    {
+        return m_equipped.empty() || (id < m_equipped.size() && m_equipped[id]);
+    }
+
+    /**
      * \brief Checks the applications' attributes against the traffic's time step (their
      * timers run after traffic steps, so a period shorter than the step cannot be kept).
      * \param step the traffic's time step
@@ -111,16 +154,28 @@ class MscmHelper
     std::string CheckConfiguration(Time step) const;
 
     /**
-     * \brief Installs the channel and one application per vehicle (node i is vehicle i),
-     * except on obstacles: they do not communicate (their nodes keep a radio device on
-     * 802.11p, which never transmits).
+     * \brief Installs the channel and one application per equipped vehicle (node i is
+     * vehicle i; SetPenetration), and tells the controller which vehicles are equipped.
+     * Obstacles do not communicate (their nodes keep a radio device on 802.11p, which never
+     * transmits); unequipped vehicles have no radio device at all.
      * \param controller the run's controller, already installed on the traffic
      * \param vehicles the vehicles' nodes
-     * \return the applications, in vehicle order (obstacles left out)
+     * \return the applications, in vehicle order (obstacles and unequipped vehicles left
+     * out)
      */
     ApplicationContainer Install(Ptr<CoordinationController> controller, NodeContainer vehicles);
 
-    /// \return the 802.11p devices of the last Install (empty on the ideal channel)
+    /**
+     * \param id vehicle identifier
+     * \return its 802.11p device of the last Install (null: ideal channel, or unequipped)
+     */
+    Ptr<NetDevice> GetDevice(uint32_t id) const
+    {
+        return id < m_deviceOf.size() ? m_deviceOf[id] : nullptr;
+    }
+
+    /// \return the 802.11p devices of the last Install, in vehicle order (empty on the ideal
+    /// channel)
     const NetDeviceContainer& GetDevices() const
     {
         return m_devices;
@@ -145,6 +200,12 @@ class MscmHelper
     void InstallRadio(Ptr<CoordinationController> controller, NodeContainer vehicles);
 
     /**
+     * \brief Draws which vehicles are equipped (SetPenetration) into m_equipped.
+     * \param st the traffic's state
+     */
+    void DrawEquipped(const TrafficState& st);
+
+    /**
      * \param id vehicle identifier
      * \return a transport for it on the channel of this Install, set up
      */
@@ -160,6 +221,11 @@ class MscmHelper
     std::string m_pcapPrefix;               //!< pcap prefix, empty: none
     std::vector<uint32_t> m_pcapVehicles;   //!< pcap vehicles, empty: all
     NetDeviceContainer m_devices;           //!< 802.11p devices
+    std::vector<Ptr<NetDevice>> m_deviceOf; //!< by vehicle identifier (null: none)
+    double m_carShare = 1.0;                //!< equipped share of the cars
+    double m_truckShare = 1.0;              //!< equipped share of the trucks
+    int64_t m_equipmentStream = 999;        //!< stream of the equipment draw
+    std::vector<uint8_t> m_equipped;        //!< by identifier (empty: all)
     Ptr<IdealMscmChannel> m_ideal;          //!< ideal channel
 };
 

@@ -208,6 +208,22 @@ class ChannelMetricsBusyTestCase : public TestCase
         NS_TEST_ASSERT_MSG_EQ(h[2], 1, "0.1 in [0.1, 0.15)");
         NS_TEST_ASSERT_MSG_EQ(h[6], 1, "0.3 in [0.3, 0.35)");
         NS_TEST_ASSERT_MSG_EQ(h[19], 1, "1 in the last bin");
+
+        // A mixed fleet: node 1 has no radio, the others are the stations.
+        m->SetStations({0, 2, 3});
+        NS_TEST_ASSERT_MSG_EQ_TOL(m->GetBusyRatioMean(), 1.1 / 3, 1e-12, "mean of stations");
+        NS_TEST_ASSERT_MSG_EQ_TOL(m->GetBusyRatioPercentile(0.5), 0.1, 1e-12, "p50 of stations");
+        const std::vector<uint64_t> hs = m->GetBusyRatioHistogram();
+        NS_TEST_ASSERT_MSG_EQ(hs[6], 0, "node 1 left out");
+        uint64_t cbrRows = 0;
+        for (const OutcomeDatabase::ChannelMetric& r : m->GetRows())
+        {
+            if (r.metric == "cbr_mean")
+            {
+                cbrRows = r.count;
+            }
+        }
+        NS_TEST_ASSERT_MSG_EQ(cbrRows, 3, "cbr_mean over the 3 stations");
     }
 };
 

@@ -118,6 +118,9 @@ MakeRun(const std::string& id, uint64_t rngRun)
     r.length = 5000.0;
     r.vehicles = 450;
     r.vehicleHours = 75.0;
+    r.penetration = 0.5;
+    r.truckPenetration = 0.25;
+    r.equipped = 210;
     r.ns3Version = "3.37";
     r.moduleVersion = "0.1";
     r.parameters = "{}";
@@ -179,6 +182,20 @@ MakeResults()
     lane.laneChangesOut = 30;
     lane.laneChangesIn = 25;
     res.lanes = {lane};
+    OutcomeDatabase::Vehicle v;
+    v.id = 4;
+    v.className = "truck";
+    v.equipped = true;
+    v.desiredSpeed = 80.0;
+    res.vehicles = {v};
+    OutcomeDatabase::Fleet f;
+    f.className = "car";
+    f.equipped = false;
+    f.vehicles = 40;
+    f.vehicleHours = 8.0;
+    f.meanSpeed = 100.0;
+    f.laneChanges = 12;
+    res.fleet = {f};
     res.laneChanges = 150;
     res.checks = 1000;
     res.predictions = 100;
@@ -234,14 +251,33 @@ class OutcomeDatabaseSchemaTestCase : public TestCase
             "1",
             "no radio on the ideal channel");
         const std::map<std::string, std::vector<std::string>> required = {
-            {"runs", {"run_id",        "scenario",     "density",
-                      "predictor",     "channel",      "radio",
-                      "propagation",   "shadowing_db", "shadowing_distance_m",
-                      "d_pred",        "seed",         "run",
-                      "duration_s",    "warmup_s",     "vehicles",
-                      "vehicle_hours", "ns3_version",  "module_version",
-                      "parameters",    "started_at",   "wall_s",
-                      "status",        "config_id"}},
+            {"runs",
+             {"run_id",
+              "scenario",
+              "density",
+              "predictor",
+              "channel",
+              "radio",
+              "propagation",
+              "shadowing_db",
+              "shadowing_distance_m",
+              "d_pred",
+              "seed",
+              "run",
+              "duration_s",
+              "warmup_s",
+              "vehicles",
+              "vehicle_hours",
+              "ns3_version",
+              "module_version",
+              "parameters",
+              "started_at",
+              "wall_s",
+              "status",
+              "config_id",
+              "penetration",
+              "truck_penetration",
+              "equipped"}},
             {"coordinations",
              {"run_id",
               "coordination_id",
@@ -263,6 +299,16 @@ class OutcomeDatabaseSchemaTestCase : public TestCase
             {"message_ignored", {"run_id", "phase", "reason", "count"}},
             {"intent_delivery", {"run_id", "phase", "bin", "in_range", "delivered"}},
             {"channel_metrics", {"run_id", "radio", "metric", "lower", "upper", "count", "value"}},
+            {"vehicles", {"run_id", "vehicle", "class", "equipped", "desired_speed_kmh"}},
+            {"fleet",
+             {"run_id",
+              "class",
+              "equipped",
+              "vehicles",
+              "vehicle_hours",
+              "mean_speed_kmh",
+              "lane_changes",
+              "lane_changes_per_veh_h"}},
             {"lanes",
              {"run_id",
               "direction",
@@ -334,6 +380,19 @@ class OutcomeDatabaseSchemaTestCase : public TestCase
                                   1.5,
                                   1e-12,
                                   "30 changes out of the lane in 20 vehicle-hours");
+        NS_TEST_EXPECT_MSG_EQ(r.Text("SELECT penetration || ' ' || truck_penetration || ' ' || "
+                                     "equipped FROM runs"),
+                              "0.5 0.25 210",
+                              "the fleet's equipment");
+        NS_TEST_EXPECT_MSG_EQ(r.Text("SELECT vehicle || ' ' || class || ' ' || equipped || ' ' || "
+                                     "desired_speed_kmh FROM vehicles"),
+                              "4 truck 1 80.0",
+                              "a vehicle");
+        NS_TEST_EXPECT_MSG_EQ_TOL(r.Number("SELECT lane_changes_per_veh_h FROM fleet WHERE class "
+                                           "= 'car' AND equipped = 0"),
+                                  1.5,
+                                  1e-12,
+                                  "12 lane changes of the unequipped cars in 8 vehicle-hours");
         NS_TEST_EXPECT_MSG_EQ_TOL(r.Number("SELECT lane_changes_per_veh_h FROM runs"),
                                   2.0,
                                   1e-12,
@@ -482,13 +541,13 @@ class OutcomeDatabasePathTestCase : public TestCase
         NS_TEST_EXPECT_MSG_EQ(threw, true, "opening another database throws");
         NS_TEST_EXPECT_MSG_EQ((Contents(other) == otherBefore), true, "other database unchanged");
 
-        // A database of the previous schema (2: no radio columns) is refused, not migrated.
+        // A database of a previous schema (5: no penetration columns) is refused, not migrated.
         const std::string older = CreateTempDirFilename("older.db");
         {
             sqlite3* db = nullptr;
             sqlite3_open(older.c_str(), &db);
             sqlite3_exec(db,
-                         "CREATE TABLE runs (run_id TEXT PRIMARY KEY); PRAGMA user_version = 4",
+                         "CREATE TABLE runs (run_id TEXT PRIMARY KEY); PRAGMA user_version = 5",
                          nullptr,
                          nullptr,
                          nullptr);
@@ -496,9 +555,9 @@ class OutcomeDatabasePathTestCase : public TestCase
         }
         const std::string olderBefore = Contents(older);
         NS_TEST_EXPECT_MSG_NE(
-            OutcomeDatabase::CheckPath(older).find("schema version 5"),
+            OutcomeDatabase::CheckPath(older).find("schema version 6"),
             std::string::npos,
-            "schema 4 refused by CheckPath: " << OutcomeDatabase::CheckPath(older));
+            "schema 5 refused by CheckPath: " << OutcomeDatabase::CheckPath(older));
         threw = false;
         try
         {

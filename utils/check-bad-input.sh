@@ -68,6 +68,10 @@ done <<'EOF'
 --dataRate=5 --channel=wave|--dataRate=5: not an 802.11p rate on 10 MHz
 --dataRate=12|needs --channel=wave
 --dataRate=12Mbps --channel=wave|--dataRate=12Mbps: not a number
+--penetration=1.5|--penetration=1.5: the equipped share must be within \[0, 1\]
+--penetration=-0.1|--penetration=-0.1: the equipped share must be within \[0, 1\]
+--penetration=half|--penetration=half: not a number
+--truckPenetration=2|--truckPenetration=2: the equipped share must be within \[0, 1\]
 --quiet=maybe|--quiet=maybe
 --channelMetrics=maybe --channel=wave|--channelMetrics=maybe: use true or false
 --RngRun=3x|--RngRun=3x: not a non-negative integer

@@ -371,6 +371,21 @@ CoordinationController::ResetMessageStatistics()
     m_stats.intentsDelivered.assign(m_distanceBins, 0);
 }
 
+void
+CoordinationController::SetEquipped(const std::vector<uint8_t>& equipped)
+{
+    NS_ABORT_MSG_IF(!m_traffic, "CoordinationController::SetEquipped before Install");
+    NS_ABORT_MSG_IF(!equipped.empty() && equipped.size() != m_traffic->GetNVehicles(),
+                    "CoordinationController::SetEquipped: " << equipped.size() << " flags for "
+                                                            << m_traffic->GetNVehicles()
+                                                            << " vehicles");
+    m_equipped = equipped;
+    if (auto* intent = dynamic_cast<IntentPredictor*>(m_predictorObj.get()))
+    {
+        intent->SetEquipped(m_equipped.empty() ? nullptr : &m_equipped);
+    }
+}
+
 Ptr<MscmApplication>
 CoordinationController::GetApplication(uint32_t id) const
 {

@@ -174,6 +174,20 @@ class CoordinationController : public Object
      */
     IntentV2xPredictor& GetPlannerFor(const VehiclePerception& perception);
 
+    /**
+     * \brief Which vehicles carry the MSCM service (MscmHelper sets it at Install, from its
+     * penetration rate). Unequipped vehicles send nothing and are neither HV nor RV; the
+     * `intent` predictor moves them as its window's edge (it has no plan of theirs).
+     * \param equipped by vehicle identifier, 1 if equipped (empty: every vehicle)
+     */
+    void SetEquipped(const std::vector<uint8_t>& equipped);
+
+    /// \return by vehicle identifier, 1 if equipped (empty: every vehicle)
+    const std::vector<uint8_t>& GetEquipped() const
+    {
+        return m_equipped;
+    }
+
     /// \return the HVs of the active coordinations (what an oracle separation reads)
     const std::vector<uint32_t>& GetActiveHosts() const
     {
@@ -237,6 +251,7 @@ class CoordinationController : public Object
     std::vector<Ptr<MscmApplication>> m_apps;            //!< by vehicle identifier
     std::vector<CoordinationRecord> m_records;           //!< ended coordinations
     std::vector<uint32_t> m_activeHosts;                 //!< HVs of active coordinations
+    std::vector<uint8_t> m_equipped;                     //!< by identifier (empty: all)
     std::vector<CoordinationRecord> m_activeRecords;     //!< their records at the start
     MscmStatistics m_stats;                              //!< message counters
     uint32_t m_nextId = 0;                               //!< next coordination id

@@ -250,6 +250,11 @@ LaneChangeTrigger::EvaluateLane(const PredictedScene& scene,
     }
     d.rv = scene.GetTrajectory(rv).GetVehicleId();
     d.obstructedTime = scene.GetStartTime() + k1 * dt;
+    if (m_equipped && !(*m_equipped)[d.rv])
+    {
+        d.reason = RV_UNEQUIPPED;
+        return d;
+    }
 
     // Condition 2: safe and still beneficial once V_adj follows the RV profile.
     bool feasible = false;

@@ -67,6 +67,7 @@ class LaneChangeTrigger
         INFEASIBLE = 5,     //!< the RV profile does not make it safe and beneficial in time
         RV_FOLLOWER = 6,    //!< the RV's deceleration would endanger its own follower
         OWN_CHANGE = 7,     //!< the ego is predicted to change lanes by itself first
+        RV_UNEQUIPPED = 8,  //!< V_adj has no MSCM service: there is no one to ask to yield
     };
 
     /// The outcome of one check.
@@ -98,6 +99,19 @@ class LaneChangeTrigger
     void SetConfig(const Config& config)
     {
         m_config = config;
+    }
+
+    /**
+     * \brief Mixed fleets: which vehicles can be asked to yield. An HV learns it as it learns
+     * their station identifiers (their own messages: CAM/BSM awareness, Intents); a vehicle
+     * without the service has neither. Condition 1 holding with an unequipped V_adj gives
+     * RV_UNEQUIPPED: the study's RV is V_adj, so no other vehicle is asked instead.
+     * \param equipped by vehicle identifier, 1 if equipped; null (default): every vehicle
+     * (the pointee must outlive its use)
+     */
+    void SetEquipped(const std::vector<uint8_t>* equipped)
+    {
+        m_equipped = equipped;
     }
 
     /**
@@ -161,10 +175,11 @@ class LaneChangeTrigger
                           const std::vector<VehicleParams>& types,
                           uint32_t j) const;
 
-    Config m_config;                 //!< settings
-    TrafficState m_snapshot;         //!< scratch snapshot
-    std::vector<uint32_t> m_members; //!< scratch: scene indices in the snapshot
-    std::vector<uint32_t> m_sceneOf; //!< snapshot index -> scene index
+    Config m_config;                                  //!< settings
+    TrafficState m_snapshot;                          //!< scratch snapshot
+    std::vector<uint32_t> m_members;                  //!< scratch: scene indices in the snapshot
+    std::vector<uint32_t> m_sceneOf;                  //!< snapshot index -> scene index
+    const std::vector<uint8_t>* m_equipped = nullptr; //!< by identifier (null: all)
 };
 
 } // namespace ns3

@@ -229,6 +229,8 @@ MscmApplication::Setup(Ptr<CoordinationController> controller,
     m_perception = perception ? perception : CreateObject<VehiclePerception>();
     m_perception->Setup(m_traffic, vehicle);
     m_perception->SetActiveHosts(&controller->GetActiveHosts());
+    m_perception->SetEquipped(controller->GetEquipped().empty() ? nullptr
+                                                                : &controller->GetEquipped());
     const std::string error = CheckConfiguration(m_traffic->GetTimeStep());
     NS_ABORT_MSG_IF(!error.empty(), "MscmApplication: " << error);
     const LaneChangeTrigger::Config& tc = controller->GetTriggerCheck().GetTrigger().GetConfig();
@@ -338,7 +340,8 @@ MscmApplication::CheckTrigger()
                                                        m_traffic->GetStepper(),
                                                        predictor,
                                                        m_perception->GetInputFor(predictor),
-                                                       m_perception->GetNeighbourModel());
+                                                       m_perception->GetNeighbourModel(),
+                                                       m_perception->GetEquipped());
     if (!d.fire)
     {
         return;

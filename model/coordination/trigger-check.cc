@@ -117,7 +117,8 @@ TriggerCheck::Check(const TrafficState& view,
                     const TrafficStepper& stepper,
                     TrajectoryPredictor& predictor,
                     const TrafficState& input,
-                    LaneChangeTrigger::NeighbourModel model)
+                    LaneChangeTrigger::NeighbourModel model,
+                    const std::vector<uint8_t>* equipped)
 {
     ++m_counters.checks;
     if (m_config.prefilter && !PassesPrefilter(view, stepper, self))
@@ -133,6 +134,7 @@ TriggerCheck::Check(const TrafficState& view,
         c.neighbourModel = model;
         m_trigger.SetConfig(c);
     }
+    m_trigger.SetEquipped(equipped);
     predictor.Predict(input, input.IndexOf(view.GetId(self)), m_config.horizon, m_scene);
     m_decision = m_trigger.Evaluate(m_scene, input.GetTypes(), stepper);
     if (m_decision.fire)

@@ -13,6 +13,7 @@
 #include "ns3/trajectory-predictor.h"
 
 #include <cstdint>
+#include <vector>
 
 namespace ns3
 {
@@ -84,6 +85,8 @@ class TriggerCheck
      * \param input what the predictor predicts from (the view, or the world for a
      * predictor that reads it itself)
      * \param model what the trigger assumes of the neighbours' driving model
+     * \param equipped which vehicles can be asked to yield, by identifier (null: all;
+     * LaneChangeTrigger::SetEquipped)
      * \return the trigger's decision (fire == false if the pre-filter rejected it)
      */
     const LaneChangeTrigger::Decision& Check(const TrafficState& view,
@@ -91,7 +94,8 @@ class TriggerCheck
                                              const TrafficStepper& stepper,
                                              TrajectoryPredictor& predictor,
                                              const TrafficState& input,
-                                             LaneChangeTrigger::NeighbourModel model);
+                                             LaneChangeTrigger::NeighbourModel model,
+                                             const std::vector<uint8_t>* equipped = nullptr);
 
     /// \brief Counts a due check that was skipped before the pre-filter (e.g. separation).
     void CountSkipped()

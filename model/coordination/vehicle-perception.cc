@@ -73,6 +73,7 @@ VehiclePerception::DoDispose()
     m_traffic = nullptr;
     m_agent = nullptr;
     m_hosts = nullptr;
+    m_equipped = nullptr;
     Object::DoDispose();
 }
 

@@ -85,6 +85,23 @@ class VehiclePerception : public Object
         return m_neighbourModel;
     }
 
+    /**
+     * \brief Which vehicles have the MSCM service: those whose messages carry a station
+     * identifier (CAM/BSM awareness, Intents), as the sensed view's identifiers do.
+     * \param equipped by vehicle identifier, 1 if equipped; null: every vehicle (the pointee
+     * must outlive the perception's use)
+     */
+    void SetEquipped(const std::vector<uint8_t>* equipped)
+    {
+        m_equipped = equipped;
+    }
+
+    /// \return by vehicle identifier, 1 if equipped; null: every vehicle
+    const std::vector<uint8_t>* GetEquipped() const
+    {
+        return m_equipped;
+    }
+
     /// \return the separation mode
     SeparationMode GetSeparationMode() const
     {
@@ -146,6 +163,7 @@ class VehiclePerception : public Object
     uint32_t m_vehicle = 0;                             //!< vehicle identifier
     const MscmAgent* m_agent = nullptr;                 //!< coordinations heard of
     const std::vector<uint32_t>* m_hosts = nullptr;     //!< active HVs (oracle)
+    const std::vector<uint8_t>* m_equipped = nullptr;   //!< equipped by identifier (null: all)
     IntentStore m_intents;                              //!< Intents received
     TrafficState m_view;                                //!< sensors' view
     uint32_t m_self = 0;                                //!< the vehicle's index in m_view

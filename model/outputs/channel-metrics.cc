@@ -379,38 +379,63 @@ ChannelMetrics::GetBusyRatio(uint32_t node) const
     return Time(m_busy[node]).GetSeconds() / w;
 }
 
+void
+ChannelMetrics::SetStations(const std::vector<uint32_t>& nodes)
+{
+    m_stations = nodes;
+    for (uint32_t n : nodes)
+    {
+        GrowNodes(n);
+    }
+}
+
+std::vector<double>
+ChannelMetrics::ReportedBusyRatios() const
+{
+    std::vector<double> r;
+    if (m_stations.empty())
+    {
+        for (uint32_t i = 0; i < m_nodes; ++i)
+        {
+            r.push_back(GetBusyRatio(i));
+        }
+    }
+    for (uint32_t n : m_stations)
+    {
+        r.push_back(GetBusyRatio(n));
+    }
+    return r;
+}
+
 double
 ChannelMetrics::GetBusyRatioMean() const
 {
-    if (m_nodes == 0)
+    const std::vector<double> r = ReportedBusyRatios();
+    if (r.empty())
     {
         return 0.0;
     }
     double sum = 0.0;
-    for (uint32_t i = 0; i < m_nodes; ++i)
+    for (double x : r)
     {
-        sum += GetBusyRatio(i);
+        sum += x;
     }
-    return sum / m_nodes;
+    return sum / r.size();
 }
 
 double
 ChannelMetrics::GetBusyRatioPercentile(double q) const
 {
-    if (m_nodes == 0)
+    std::vector<double> r = ReportedBusyRatios();
+    if (r.empty())
     {
         return 0.0;
-    }
-    std::vector<double> r(m_nodes);
-    for (uint32_t i = 0; i < m_nodes; ++i)
-    {
-        r[i] = GetBusyRatio(i);
     }
     std::sort(r.begin(), r.end());
     q = std::min(std::max(q, 0.0), 1.0);
     const auto rank = std::max<std::size_t>(
         1,
-        static_cast<std::size_t>(std::ceil(q * static_cast<double>(m_nodes) - 1e-9)));
+        static_cast<std::size_t>(std::ceil(q * static_cast<double>(r.size()) - 1e-9)));
     return r[rank - 1];
 }
 
@@ -418,9 +443,9 @@ std::vector<uint64_t>
 ChannelMetrics::GetBusyRatioHistogram() const
 {
     std::vector<uint64_t> h(m_cbrBins, 0);
-    for (uint32_t i = 0; i < m_nodes; ++i)
+    for (double x : ReportedBusyRatios())
     {
-        const auto b = static_cast<std::size_t>(GetBusyRatio(i) * m_cbrBins);
+        const auto b = static_cast<std::size_t>(x * m_cbrBins);
         ++h[std::min<std::size_t>(b, m_cbrBins - 1)];
     }
     return h;
@@ -473,12 +498,13 @@ ChannelMetrics::GetRows() const
                             n ? static_cast<double>(k) / n : none});
         }
     }
-    rows.push_back({"cbr_mean", none, none, m_nodes, GetBusyRatioMean()});
+    const uint64_t stations = m_stations.empty() ? m_nodes : m_stations.size();
+    rows.push_back({"cbr_mean", none, none, stations, GetBusyRatioMean()});
     for (auto [name, q] : {std::pair<const char*, double>{"cbr_p5", 0.05},
                            std::pair<const char*, double>{"cbr_p50", 0.5},
                            std::pair<const char*, double>{"cbr_p95", 0.95}})
     {
-        rows.push_back({name, none, none, m_nodes, GetBusyRatioPercentile(q)});
+        rows.push_back({name, none, none, stations, GetBusyRatioPercentile(q)});
     }
     const std::vector<uint64_t> h = GetBusyRatioHistogram();
     for (uint32_t b = 0; b < h.size(); ++b)
@@ -487,7 +513,7 @@ ChannelMetrics::GetRows() const
                         static_cast<double>(b) / m_cbrBins,
                         static_cast<double>(b + 1) / m_cbrBins,
                         h[b],
-                        m_nodes ? static_cast<double>(h[b]) / m_nodes : none});
+                        stations ? static_cast<double>(h[b]) / stations : none});
     }
     for (uint32_t k = 0; k < m_irt.size(); ++k)
     {
@@ -528,7 +554,8 @@ ChannelMetrics::PrintSummary(std::ostream& os, const std::string& radio) const
     }
     os << "\n  channel busy ratio mean " << GetBusyRatioMean() << " (p5 "
        << GetBusyRatioPercentile(0.05) << ", p50 " << GetBusyRatioPercentile(0.5) << ", p95 "
-       << GetBusyRatioPercentile(0.95) << ", " << m_nodes << " nodes)\n"
+       << GetBusyRatioPercentile(0.95) << ", " << (m_stations.empty() ? m_nodes : m_stations.size())
+       << " nodes)\n"
        << std::setprecision(1) << "  MAC access delay [us] mean " << m_accessDelay.GetMean() * 1e6
        << ", p50 " << m_accessDelay.GetPercentile(0.5) * 1e6 << ", p95 "
        << m_accessDelay.GetPercentile(0.95) * 1e6 << " (" << m_accessDelay.GetCount()

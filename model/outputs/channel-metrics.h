@@ -110,6 +110,14 @@ class ChannelMetrics : public Object
     void SetNodeCount(uint32_t n);
 
     /**
+     * \brief Mixed fleets: the busy ratio is reported over these nodes only (the ones with a
+     * radio), not over 0 .. n-1.
+     * \param nodes node identifiers (empty: 0 .. n-1, as SetNodeCount and the notifications
+     * say)
+     */
+    void SetStations(const std::vector<uint32_t>& nodes);
+
+    /**
      * \brief A frame was handed to the MAC queue.
      * \param node the sending node
      * \param frameId the frame
@@ -240,6 +248,9 @@ class ChannelMetrics : public Object
     void PrintSummary(std::ostream& os, const std::string& radio) const;
 
   private:
+    /// \return the busy ratio of every reported node (SetStations), in node order
+    std::vector<double> ReportedBusyRatios() const;
+
     /// \return the window length [s] (0 if not set)
     double WindowSeconds() const;
 
@@ -262,6 +273,7 @@ class ChannelMetrics : public Object
     Time m_start;                      //!< window start
     Time m_end;                        //!< window end
     uint32_t m_nodes;                  //!< nodes with a busy ratio
+    std::vector<uint32_t> m_stations;  //!< nodes reported (empty: 0 .. m_nodes-1)
     std::vector<uint64_t> m_potential; //!< per bin
     std::vector<std::array<uint64_t, OUTCOME_COUNT>> m_outcomes;   //!< per bin and outcome
     std::vector<int64_t> m_busy;                                   //!< per node: busy [ns]

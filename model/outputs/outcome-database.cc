@@ -44,6 +44,9 @@ CREATE TABLE IF NOT EXISTS runs (
     length_m REAL NOT NULL,
     vehicles INTEGER NOT NULL,
     vehicle_hours REAL NOT NULL,
+    penetration REAL NOT NULL,
+    truck_penetration REAL NOT NULL,
+    equipped INTEGER NOT NULL,
     lane_changes INTEGER,
     lane_changes_per_veh_h REAL,
     coordinations_active_at_end INTEGER,
@@ -124,6 +127,25 @@ CREATE TABLE IF NOT EXISTS lanes (
     lane_changes_per_veh_h REAL,
     PRIMARY KEY (run_id, direction, lane)
 );
+CREATE TABLE IF NOT EXISTS vehicles (
+    run_id TEXT NOT NULL,
+    vehicle INTEGER NOT NULL,
+    class TEXT NOT NULL CHECK (class IN ('car', 'truck', 'obstacle')),
+    equipped INTEGER NOT NULL,
+    desired_speed_kmh REAL NOT NULL,
+    PRIMARY KEY (run_id, vehicle)
+);
+CREATE TABLE IF NOT EXISTS fleet (
+    run_id TEXT NOT NULL,
+    class TEXT NOT NULL CHECK (class IN ('car', 'truck')),
+    equipped INTEGER NOT NULL,
+    vehicles INTEGER NOT NULL,
+    vehicle_hours REAL NOT NULL,
+    mean_speed_kmh REAL,
+    lane_changes INTEGER NOT NULL,
+    lane_changes_per_veh_h REAL,
+    PRIMARY KEY (run_id, class, equipped)
+);
 CREATE TABLE IF NOT EXISTS channel_metrics (
     run_id TEXT NOT NULL,
     radio TEXT NOT NULL,
@@ -142,6 +164,8 @@ const char* const g_tables[] = {"coordinations",
                                 "message_ignored",
                                 "intent_delivery",
                                 "lanes",
+                                "vehicles",
+                                "fleet",
                                 "channel_metrics",
                                 "runs"};
 
@@ -453,8 +477,9 @@ OutcomeDatabase::BeginRun(const Run& run)
                      "d_pred, benefit, directions, seed, run, duration_s, warmup_s, length_m, "
                      "vehicles, vehicle_hours, ns3_version, module_version, parameters, "
                      "command_line, started_at, radio, propagation, shadowing_db, "
-                     "shadowing_distance_m, status) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, "
-                     "?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, 'running')");
+                     "shadowing_distance_m, penetration, truck_penetration, equipped, status) "
+                     "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, "
+                     "?, ?, ?, ?, ?, ?, 'running')");
         st.Bind(1, run.runId)
             .Bind(2, run.configId)
             .Bind(3, run.scenario)
@@ -480,6 +505,9 @@ OutcomeDatabase::BeginRun(const Run& run)
             .BindTextOrNull(23, run.propagation)
             .Bind(24, run.shadowingDb)
             .Bind(25, run.shadowingDistance)
+            .Bind(26, run.penetration)
+            .Bind(27, run.truckPenetration)
+            .Bind(28, run.equipped)
             .Run();
         Exec("COMMIT");
     }
@@ -637,6 +665,36 @@ OutcomeDatabase::CompleteRun(const Run& run, const Results& r)
                 .Bind(7, k.laneChangesOut)
                 .Bind(8, k.laneChangesIn)
                 .Bind(9, k.vehicleHours > 0.0 ? k.laneChangesOut / k.vehicleHours : NAN)
+                .Run();
+        }
+
+        Statement v(m_db,
+                    "INSERT INTO vehicles (run_id, vehicle, class, equipped, desired_speed_kmh) "
+                    "VALUES (?, ?, ?, ?, ?)");
+        for (const Vehicle& k : r.vehicles)
+        {
+            v.Bind(1, run.runId)
+                .Bind(2, k.id)
+                .Bind(3, k.className)
+                .Bind(4, static_cast<uint32_t>(k.equipped ? 1 : 0))
+                .Bind(5, k.desiredSpeed)
+                .Run();
+        }
+
+        Statement f(m_db,
+                    "INSERT INTO fleet (run_id, class, equipped, vehicles, vehicle_hours, "
+                    "mean_speed_kmh, lane_changes, lane_changes_per_veh_h) "
+                    "VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
+        for (const Fleet& k : r.fleet)
+        {
+            f.Bind(1, run.runId)
+                .Bind(2, k.className)
+                .Bind(3, static_cast<uint32_t>(k.equipped ? 1 : 0))
+                .Bind(4, k.vehicles)
+                .Bind(5, k.vehicleHours)
+                .Bind(6, k.vehicleHours > 0.0 ? k.meanSpeed : NAN)
+                .Bind(7, k.laneChanges)
+                .Bind(8, k.vehicleHours > 0.0 ? k.laneChanges / k.vehicleHours : NAN)
                 .Run();
         }
 

@@ -35,32 +35,35 @@ class OutcomeDatabase
 {
   public:
     /// Version of the schema (SQLite's user_version); a database of another version is refused.
-    static constexpr int SCHEMA_VERSION = 5;
+    static constexpr int SCHEMA_VERSION = 6;
 
     /// What the `runs` table says about a run.
     struct Run
     {
-        std::string runId;         //!< hash of the parameters (outputs and console excluded)
-        std::string configId;      //!< the same without RngSeed and RngRun (seeds pooled)
-        std::string scenario;      //!< no-obstacle | obstacle
-        double density = 0.0;      //!< vehicles per km per lane
-        std::string predictor;     //!< baseline | baseline-ca | intent | intent-v2x
-        std::string channel;       //!< ideal | wave
-        double dPred = 0.0;        //!< intent window ahead [m]
-        std::string benefit;       //!< own-gain | full-incentive
-        std::string directions;    //!< overtaking | both
-        uint64_t seed = 0;         //!< RngSeed
-        uint64_t run = 0;          //!< RngRun
-        double duration = 0.0;     //!< measured time after the warm-up [s]
-        double warmup = 0.0;       //!< warm-up [s]
-        double length = 0.0;       //!< road length [m]
-        uint32_t vehicles = 0;     //!< vehicles, obstacle excluded
-        double vehicleHours = 0.0; //!< vehicles times the measured duration [h]
-        std::string ns3Version;    //!< e.g. 3.37
-        std::string moduleVersion; //!< intent-sharing version
-        std::string parameters;    //!< every attribute and option, as JSON
-        std::string startedAt;     //!< UTC, ISO 8601
-        std::string commandLine;   //!< the program's arguments, for the record
+        std::string runId;             //!< hash of the parameters (outputs and console excluded)
+        std::string configId;          //!< the same without RngSeed and RngRun (seeds pooled)
+        std::string scenario;          //!< no-obstacle | obstacle
+        double density = 0.0;          //!< vehicles per km per lane
+        std::string predictor;         //!< baseline | baseline-ca | intent | intent-v2x
+        std::string channel;           //!< ideal | wave
+        double dPred = 0.0;            //!< intent window ahead [m]
+        std::string benefit;           //!< own-gain | full-incentive
+        std::string directions;        //!< overtaking | both
+        uint64_t seed = 0;             //!< RngSeed
+        uint64_t run = 0;              //!< RngRun
+        double duration = 0.0;         //!< measured time after the warm-up [s]
+        double warmup = 0.0;           //!< warm-up [s]
+        double length = 0.0;           //!< road length [m]
+        uint32_t vehicles = 0;         //!< vehicles, obstacle excluded
+        double penetration = 1.0;      //!< equipped share of the cars (and of all, by default)
+        double truckPenetration = 1.0; //!< equipped share of the trucks
+        uint32_t equipped = 0;         //!< vehicles equipped with the MSCM service
+        double vehicleHours = 0.0;     //!< vehicles times the measured duration [h]
+        std::string ns3Version;        //!< e.g. 3.37
+        std::string moduleVersion;     //!< intent-sharing version
+        std::string parameters;        //!< every attribute and option, as JSON
+        std::string startedAt;         //!< UTC, ISO 8601
+        std::string commandLine;       //!< the program's arguments, for the record
 
         // The 802.11p radio (NULL in the database on the ideal channel: empty text, NaN).
         std::string radio;              //!< highway | stock
@@ -79,6 +82,29 @@ class OutcomeDatabase
         double flow = 0.0;           //!< vehicles crossing the seam per hour [veh/h]
         uint64_t laneChangesOut = 0; //!< lane changes leaving the lane
         uint64_t laneChangesIn = 0;  //!< lane changes entering the lane
+    };
+
+    /// One row of the `vehicles` table: who is who in a run.
+    struct Vehicle
+    {
+        uint32_t id = 0;           //!< vehicle identifier (the HV and RV of `coordinations`)
+        std::string className;     //!< car | truck | obstacle
+        bool equipped = false;     //!< carries the MSCM service
+        double desiredSpeed = 0.0; //!< its driver's desired speed [km/h]
+    };
+
+    /**
+     * One row of the `fleet` table: traffic figures of the vehicles of one class that are
+     * (or are not) equipped, after the warm-up.
+     */
+    struct Fleet
+    {
+        std::string className;     //!< car | truck
+        bool equipped = false;     //!< with the MSCM service
+        uint32_t vehicles = 0;     //!< vehicles in the group
+        double vehicleHours = 0.0; //!< their time on the road [h]
+        double meanSpeed = 0.0;    //!< their mean speed [km/h]
+        uint64_t laneChanges = 0;  //!< their lane changes
     };
 
     /**
@@ -105,6 +131,8 @@ class OutcomeDatabase
         MscmStatistics messages;       //!< message counters of the measured part
         MscmStatistics warmupMessages; //!< message counters of the warm-up (if any)
         std::vector<Lane> lanes;       //!< per-lane traffic
+        std::vector<Vehicle> vehicles; //!< every vehicle (obstacles too)
+        std::vector<Fleet> fleet;      //!< per class and equipment
         uint64_t laneChanges = 0;      //!< lane changes after the warm-up
         uint64_t checks = 0;           //!< trigger checks (whole run)
         uint64_t predictions = 0;      //!< predictions (whole run)

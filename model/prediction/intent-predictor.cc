@@ -121,7 +121,8 @@ IntentPredictor::Predict(const TrafficState& world,
     m_window.CopyWindow(world, m_indices, road);
     for (uint32_t k = 0; k < m_window.GetN(); ++k)
     {
-        if (m_edge[k])
+        if (m_edge[k] ||
+            (m_equipped && m_indices[k] != ego && !(*m_equipped)[world.GetId(m_indices[k])]))
         {
             m_window.SetFrozen(k, true);
         }

@@ -105,6 +105,18 @@ class IntentPredictor : public TrajectoryPredictor
         m_rearFrozen = motion == REAR_CONSTANT_SPEED;
     }
 
+    /**
+     * \brief Mixed fleets: the vehicles without the MSCM service share no plan, so the ego
+     * cannot know theirs; in the window they move as its edge does (EdgeMotion: constant
+     * speed and lane, braking only not to drive into a member).
+     * \param equipped by vehicle identifier, 1 if equipped; null (default): every vehicle
+     * (the pointee must outlive the predictor's use)
+     */
+    void SetEquipped(const std::vector<uint8_t>* equipped)
+    {
+        m_equipped = equipped;
+    }
+
     /// \return overlaps inside the forecast windows so far (0 unless the edge never brakes)
     uint64_t GetWindowOverlapCount() const
     {
@@ -121,6 +133,7 @@ class IntentPredictor : public TrajectoryPredictor
     TrafficState m_window;           //!< the forecast world
     std::vector<uint32_t> m_indices; //!< window members (world indices)
     std::vector<uint8_t> m_edge;     //!< 1 for frozen edge vehicles (by position in m_indices)
+    const std::vector<uint8_t>* m_equipped = nullptr; //!< by identifier (null: all)
 };
 
 } // namespace ns3
