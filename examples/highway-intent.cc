@@ -111,6 +111,8 @@ struct Parameters
     double dPred = 500.0;                  //!< intent window ahead [m]
     std::string benefit = "own-gain";      //!< own-gain | full-incentive
     std::string directions = "overtaking"; //!< overtaking | both
+    std::string intentPolicy = "tracking"; //!< tracking | periodic (Intent generation)
+    double intentRate = 10.0;              //!< periodic policy: Intents per second [Hz]
     std::string channel = "ideal";         //!< ideal | wave
     std::string radio = "highway";         //!< highway | stock | abstract (802.11p)
     double txPower = 23.0;                 //!< 802.11p transmit power [dBm]
@@ -136,6 +138,16 @@ struct Parameters
         AddNumber(cmd, "warmup", "warm-up before measuring [s]", warmup);
         AddNumber(cmd, "length", "road length [m] (the obstacle is at half of it)", length);
         AddNumber(cmd, "truckShare", "share of trucks", truckShare);
+        AddText(cmd,
+                "intentPolicy",
+                "when Intents are sent: tracking (when the vehicle or its plan departs from "
+                "the last Intent, at least every IntentInterval) or periodic (--intentRate)",
+                intentPolicy);
+        AddNumber(cmd,
+                  "intentRate",
+                  "Intents per second of the periodic policy [Hz], above 0 and at most the "
+                  "traffic's step rate (needs --intentPolicy=periodic)",
+                  intentRate);
         AddNumber(cmd,
                   "penetration",
                   "share of the vehicles equipped with the MSCM service, within [0, 1]; the "
@@ -305,6 +317,19 @@ struct Parameters
         {
             return "unknown --directions=" + directions + " (use overtaking or both)";
         }
+        if (intentPolicy != "tracking" && intentPolicy != "periodic")
+        {
+            return "unknown --intentPolicy=" + intentPolicy + " (use tracking or periodic)";
+        }
+        if (m_text["intentRate"].given && intentPolicy != "periodic")
+        {
+            return "--intentRate=" + m_text["intentRate"].text +
+                   ": the rate of the periodic policy (needs --intentPolicy=periodic)";
+        }
+        if (!(intentRate > 0.0) || std::isinf(intentRate))
+        {
+            return "--intentRate=" + m_text["intentRate"].text + ": must be above 0 Hz";
+        }
         if (channel != "ideal" && channel != "wave")
         {
             return "unknown --channel=" + channel + " (use ideal or wave)";
@@ -413,6 +438,7 @@ struct Parameters
         rp.AddOption("predictor", predictor);
         rp.AddOption("benefit", benefit);
         rp.AddOption("directions", directions);
+        rp.AddOption("intentPolicy", intentPolicy);
         rp.AddOption("channel", channel);
         rp.AddOption("radio", radio);
         rp.AddOption("propagation", propagation);
@@ -831,6 +857,14 @@ main(int argc, char* argv[])
         std::cerr << "highway-intent: " << error << std::endl;
         return 1;
     }
+    if (p.intentPolicy == "periodic")
+    {
+        // Every vehicle's application (a --ns3::MscmApplication:: default given as well is
+        // overridden by these options).
+        Config::SetDefault("ns3::MscmApplication::IntentPolicy", StringValue("periodic"));
+        Config::SetDefault("ns3::MscmApplication::IntentPeriod",
+                           TimeValue(Seconds(1.0 / p.intentRate)));
+    }
 
     Ptr<CoordinationController> coordination = CreateObject<CoordinationController>();
     coordination->SetAttribute("Predictor", StringValue(p.predictor));
@@ -877,6 +911,15 @@ main(int argc, char* argv[])
         }
     }
     // Timers and checks run after traffic steps: periods shorter than a step are refused.
+    if (p.intentPolicy == "periodic" &&
+        1.0 / p.intentRate < traffic->GetTimeStep().GetSeconds() - 1e-12)
+    {
+        std::cerr << "highway-intent: --intentRate=" << RunParameters::FormatDouble(p.intentRate)
+                  << ": above the traffic's step rate ("
+                  << RunParameters::FormatDouble(1.0 / traffic->GetTimeStep().GetSeconds())
+                  << " Hz), after whose steps the Intent timer runs" << std::endl;
+        return 1;
+    }
     error = coordination->CheckConfiguration(traffic->GetTimeStep());
     if (error.empty())
     {

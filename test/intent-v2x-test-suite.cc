@@ -798,7 +798,8 @@ class V2xStaleIntentTestCase : public TestCase
 {
   public:
     V2xStaleIntentTestCase()
-        : TestCase("intent-v2x ignores an Intent older than maxIntentAge")
+        : TestCase("intent-v2x ignores an Intent older than maxIntentAge; the age at use of the "
+                   "ones it follows")
     {
     }
 
@@ -830,8 +831,16 @@ class V2xStaleIntentTestCase : public TestCase
                           st.GetTypes()),
                       t0 + 0.01);
             v2x.SetStore(&store);
+            std::vector<double> ages;
+            v2x.SetAgeObserver([&ages](double a) { ages.push_back(a); });
             PredictedScene scene;
             v2x.Predict(st, ego, 5.0, scene);
+            // Intent age at use: the Intent followed, at its age; a stale one is not used.
+            NS_TEST_ASSERT_MSG_EQ(ages.size(), (age < 1.5 ? 1u : 0u), "ages observed");
+            if (!ages.empty())
+            {
+                NS_TEST_ASSERT_MSG_EQ_TOL(ages[0], age, 1e-9, "its age at use");
+            }
             const Trajectory* l = Find(scene, st.GetId(lead));
             NS_TEST_ASSERT_MSG_NE(l, nullptr, "the leader is sensed in any case");
             if (!l)

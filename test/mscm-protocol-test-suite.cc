@@ -8,6 +8,7 @@
 #include "ns3/config.h"
 #include "ns3/double.h"
 #include "ns3/error-model.h"
+#include "ns3/log-histogram.h"
 #include "ns3/mscm-codec.h"
 #include "ns3/packet-socket-address.h"
 #include "ns3/packet-socket-factory.h"
@@ -17,6 +18,7 @@
 #include "ns3/wifi-net-device.h"
 #include "ns3/wifi-phy.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -111,6 +113,13 @@ class MscmOverWaveTestCase : public TestCase
             NS_TEST_ASSERT_MSG_GT(r.responses, 0u, "the Response crossed the channel");
             NS_TEST_ASSERT_MSG_GT(r.agreedTime, r.triggerTime, "after a channel delay");
             NS_TEST_ASSERT_MSG_LT(r.agreedTime, r.triggerTime + 0.05, "within milliseconds");
+            NS_TEST_ASSERT_MSG_EQ(r.responseTime, r.agreedTime, "the first Response accepted");
+            const LogHistogram& rr = w.controller->GetMessageStatistics().responseLatency;
+            NS_TEST_ASSERT_MSG_EQ(rr.GetCount(), 1u, "one Request->Response latency");
+            NS_TEST_ASSERT_MSG_EQ_TOL(rr.GetMean(),
+                                      r.responseTime - r.triggerTime,
+                                      1e-3 * (r.responseTime - r.triggerTime),
+                                      "its latency");
             NS_TEST_ASSERT_MSG_EQ(w.State().GetLane(hv), 1u, "merged");
             NS_TEST_ASSERT_MSG_EQ(w.State().GetProfile(rv).active, false, "RV released");
             const MscmStatistics& st = w.controller->GetMessageStatistics();
@@ -135,6 +144,7 @@ class MscmOverWaveTestCase : public TestCase
             NS_TEST_ASSERT_MSG_EQ(r.reason, CoordinationRecord::NO_RESPONSE, "no response");
             NS_TEST_ASSERT_MSG_EQ_TOL(r.endTime - r.triggerTime, 1.0, 1e-9, "after 1 s");
             NS_TEST_ASSERT_MSG_EQ(r.requests, 10u, "10 Requests");
+            NS_TEST_ASSERT_MSG_EQ(std::isnan(r.responseTime), true, "no Response: no latency");
             NS_TEST_ASSERT_MSG_EQ(w.State().GetProfile(rv).active, false, "the RV never yielded");
         }
         // A busy RV: two HVs on both sides want the same RV.
@@ -405,7 +415,8 @@ class MscmIntentTestCase : public TestCase
   public:
     MscmIntentTestCase()
         : TestCase("tracking trajectories: one Intent per second at constant speed, more when "
-                   "braking; 20 m across the seam is 20 m")
+                   "braking; the periodic policy at its rate; Intent latency; 20 m across the "
+                   "seam is 20 m")
     {
     }
 
@@ -470,6 +481,67 @@ class MscmIntentTestCase : public TestCase
                 braking += t > 3.0 && t < 9.5;
             }
             NS_TEST_ASSERT_MSG_GT(braking, 9u, "more than one Intent per second while braking");
+        }
+        // The periodic policy: its rate exactly on average, braking or not, also off the
+        // step grid (3 Hz: every 333 ms, sent at the first step at or after each due time).
+        for (double rate : {3.0, 10.0})
+        {
+            CoordinationScenario w;
+            w.Add(1, 1100.0, 30.0, 30.0);
+            w.Add(1, 1000.0, 30.0, 30.0);
+            w.mscm.SetApplicationAttribute("SendIntents", StringValue("true"));
+            w.mscm.SetApplicationAttribute("IntentPolicy", StringValue("periodic"));
+            w.mscm.SetApplicationAttribute("IntentPeriod", TimeValue(Seconds(1.0 / rate)));
+            w.Build("ideal");
+            TxLog log;
+            log.Connect(w);
+            Ptr<HighwayTraffic> traffic = w.traffic;
+            for (double t = 3.0; t < 9.5; t += 0.6)
+            {
+                Simulator::Schedule(Seconds(t), [traffic, t]() {
+                    traffic->GetControlState().ImposeProfile(
+                        0,
+                        AccelerationProfile::DecelerateThenHold(t, -3.0, 0.3, t + 0.6));
+                });
+            }
+            w.RunFor(30.05);
+            // The braking vehicle, 30 s: 30 x rate, give or take the first period's phase.
+            NS_TEST_ASSERT_MSG_EQ_TOL(static_cast<double>(log.intentTimes.size()),
+                                      30.0 * rate,
+                                      1.0,
+                                      "periodic at " << rate << " Hz");
+            double longest = 0.0;
+            for (size_t k = 1; k < log.intentTimes.size(); ++k)
+            {
+                longest = std::max(longest, log.intentTimes[k] - log.intentTimes[k - 1]);
+            }
+            NS_TEST_ASSERT_MSG_LT(longest, 1.0 / rate + 0.1, "no gap beyond a period and a step");
+        }
+        // End-to-end latency over 802.11p: the transmit jitter (up to 10 ms) and the airtime,
+        // at the 1 ms resolution of the timestamps; on the ideal channel below 1 ms.
+        for (const char* channel : {"ideal", "wave"})
+        {
+            CoordinationScenario w;
+            w.Add(1, 1100.0, 30.0, 30.0);
+            w.Add(1, 1000.0, 30.0, 30.0);
+            w.mscm.SetApplicationAttribute("SendIntents", StringValue("true"));
+            w.mscm.SetApplicationAttribute("IntentPolicy", StringValue("periodic"));
+            w.Build(channel);
+            w.RunFor(10.05);
+            const LogHistogram& lat = w.controller->GetMessageStatistics().intentLatency;
+            NS_TEST_ASSERT_MSG_GT(lat.GetCount(), 150u, channel << ": Intents received");
+            if (std::string(channel) == "ideal")
+            {
+                NS_TEST_ASSERT_MSG_LT(lat.GetPercentile(1.0), 1e-3, "ideal: within 1 ms");
+            }
+            else
+            {
+                NS_TEST_ASSERT_MSG_GT(lat.GetMean(), 2e-3, "wave: the jitter's mean, 5 ms");
+                NS_TEST_ASSERT_MSG_LT(lat.GetMean(), 8e-3, "wave: the jitter's mean, 5 ms");
+                NS_TEST_ASSERT_MSG_LT(lat.GetPercentile(1.0),
+                                      12e-3,
+                                      "wave: at most 10 ms + airtime");
+            }
         }
         // The seam: a pair 20 m apart across x = L receives at the power of a pair 20 m apart
         // in the middle of the road.

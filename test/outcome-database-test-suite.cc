@@ -173,6 +173,11 @@ MakeResults()
     res.messages.ignored[MscmStatistics::STALE] = 4;
     res.messages.intentsInRange = {10, 20};
     res.messages.intentsDelivered = {9, 15};
+    res.messages.intentLatency.Add(0.004);
+    res.messages.intentLatency.Add(0.006);
+    res.messages.AddIntentAge(0.25);
+    res.messages.AddIntentAge(0.35);
+    res.messages.AddIntentAge(5.0);
     OutcomeDatabase::Lane lane;
     lane.direction = 1;
     lane.lane = 2;
@@ -293,13 +298,15 @@ class OutcomeDatabaseSchemaTestCase : public TestCase
               "reason",
               "requests_sent",
               "responses_received",
-              "confirmations_sent"}},
+              "confirmations_sent",
+              "response_time_s"}},
             {"messages",
              {"run_id", "phase", "type", "sent", "received", "bytes_sent", "malformed"}},
             {"message_ignored", {"run_id", "phase", "reason", "count"}},
             {"intent_delivery", {"run_id", "phase", "bin", "in_range", "delivered"}},
             {"channel_metrics", {"run_id", "radio", "metric", "lower", "upper", "count", "value"}},
             {"vehicles", {"run_id", "vehicle", "class", "equipped", "desired_speed_kmh"}},
+            {"latency", {"run_id", "phase", "metric", "lower", "upper", "count", "value"}},
             {"fleet",
              {"run_id",
               "class",
@@ -380,6 +387,21 @@ class OutcomeDatabaseSchemaTestCase : public TestCase
                                   1.5,
                                   1e-12,
                                   "30 changes out of the lane in 20 vehicle-hours");
+        NS_TEST_EXPECT_MSG_EQ_TOL(r.Number("SELECT value FROM latency WHERE phase = 'measured' "
+                                           "AND metric = 'intent_latency_mean'"),
+                                  0.005,
+                                  1e-12,
+                                  "mean Intent latency");
+        NS_TEST_EXPECT_MSG_EQ(r.Text("SELECT group_concat(lower || ':' || count, ' ') FROM "
+                                     "latency WHERE phase = 'measured' AND metric = "
+                                     "'intent_age_hist' AND count > 0"),
+                              "0.2:1 0.3:1 2.0:1",
+                              "Intent ages in 0.1 s bins, the last one open");
+        NS_TEST_EXPECT_MSG_EQ(r.Text("SELECT count || ' ' || coalesce(value, 'null') FROM latency "
+                                     "WHERE phase = 'measured' AND metric = "
+                                     "'request_response_p95'"),
+                              "0 null",
+                              "no Response: no value");
         NS_TEST_EXPECT_MSG_EQ(r.Text("SELECT penetration || ' ' || truck_penetration || ' ' || "
                                      "equipped FROM runs"),
                               "0.5 0.25 210",

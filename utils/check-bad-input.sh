@@ -72,6 +72,10 @@ done <<'EOF'
 --penetration=-0.1|--penetration=-0.1: the equipped share must be within \[0, 1\]
 --penetration=half|--penetration=half: not a number
 --truckPenetration=2|--truckPenetration=2: the equipped share must be within \[0, 1\]
+--intentPolicy=burst|unknown --intentPolicy=burst (use tracking or periodic)
+--intentRate=5|--intentRate=5: the rate of the periodic policy (needs --intentPolicy=periodic)
+--intentPolicy=periodic --intentRate=0|--intentRate=0: must be above 0 Hz
+--intentPolicy=periodic --intentRate=20|--intentRate=20: above the traffic.s step rate (10 Hz)
 --quiet=maybe|--quiet=maybe
 --channelMetrics=maybe --channel=wave|--channelMetrics=maybe: use true or false
 --RngRun=3x|--RngRun=3x: not a non-negative integer

@@ -316,6 +316,7 @@ CoordinationController::Install(Ptr<HighwayTraffic> traffic)
     vc.behind = m_behind;
     vc.maxIntentAge = m_maxIntentAge.GetSeconds();
     m_planner = std::make_unique<IntentV2xPredictor>(traffic->GetStepper(), vc);
+    m_planner->SetAgeObserver([this](double age) { m_stats.AddIntentAge(age); });
     switch (m_predictor)
     {
     case BASELINE:
@@ -477,6 +478,10 @@ CoordinationController::NotifyEnded(const CoordinationRecord& r)
             m_activeHosts.erase(m_activeHosts.begin() + k);
             break;
         }
+    }
+    if (!std::isnan(r.responseTime))
+    {
+        m_stats.responseLatency.Add(r.responseTime - r.triggerTime);
     }
     m_records.push_back(r);
     m_endedTrace(r);

@@ -52,6 +52,7 @@ struct CoordinationRecord
     double completionTime = 0.0;   //!< estimated maneuver completion [s]
     double timeoutTime = 0.0;      //!< execution timeout [s]
     double agreedTime = NAN;       //!< the HV received the RV's acceptance [s] (NaN if never)
+    double responseTime = NAN;     //!< the HV received the RV's first Response [s] (NaN: none)
     double actualTime = NAN;       //!< actual lane-change time [s] (NaN if none)
     double endTime = NAN;          //!< end of the coordination [s]
     Outcome outcome = NEGOTIATING; //!< state or outcome

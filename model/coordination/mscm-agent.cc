@@ -348,6 +348,7 @@ MscmAgent::OnResponse(const MscmMessage& m, const Self& self, double now)
     {
         return; // a duplicate of the Response we acted on
     }
+    m_record.responseTime = now;
     if (!m.accepted)
     {
         EndHost(CoordinationRecord::UNSUCCESSFUL_NEGOTIATION,

@@ -95,6 +95,19 @@ MscmApplication::GetTypeId()
                           TimeValue(Seconds(1.0)),
                           MakeTimeAccessor(&MscmApplication::m_intentInterval),
                           MakeTimeChecker(MilliSeconds(1)))
+            .AddAttribute("IntentPolicy",
+                          "When Intents are sent: tracking (when the vehicle or its plan "
+                          "departs from its last Intent, and at least every IntentInterval) or "
+                          "periodic (every IntentPeriod)",
+                          EnumValue(INTENT_TRACKING),
+                          MakeEnumAccessor(&MscmApplication::m_intentPolicy),
+                          MakeEnumChecker(INTENT_TRACKING, "tracking", INTENT_PERIODIC, "periodic"))
+            .AddAttribute("IntentPeriod",
+                          "Periodic policy: time between two Intents (kept on average: each "
+                          "is sent at the first traffic step at or after its due time)",
+                          TimeValue(MilliSeconds(100)),
+                          MakeTimeAccessor(&MscmApplication::m_intentPeriod),
+                          MakeTimeChecker(MilliSeconds(1)))
             .AddAttribute("IntentPositionThreshold",
                           "Tracking trajectories: a new Intent when the vehicle is this far "
                           "from where its last Intent placed it [m] (CAM-style 4 m)",
@@ -191,6 +204,7 @@ MscmApplication::CheckConfiguration(Time step) const
         {"RequestInterval", m_requestInterval},
         {"ConfirmationInterval", m_confirmationInterval},
         {"IntentInterval", m_intentInterval},
+        {"IntentPeriod", m_intentPeriod},
         {"PlanCheckInterval", m_planCheckInterval},
     };
     for (const auto& [name, period] : periods)
@@ -258,7 +272,15 @@ MscmApplication::StartApplication()
     NS_ABORT_MSG_IF(!m_agent, "MscmApplication started without Setup()");
     m_running = true;
     // Vehicles do not all start their Intent cycle on the same step.
-    m_lastIntentTime = Now() - m_random->GetValue(0.0, m_intentInterval.GetSeconds());
+    if (m_intentPolicy == INTENT_PERIODIC)
+    {
+        m_nextIntentTime = Now() + m_random->GetValue(0.0, m_intentPeriod.GetSeconds());
+        m_lastIntentTime = Now();
+    }
+    else
+    {
+        m_lastIntentTime = Now() - m_random->GetValue(0.0, m_intentInterval.GetSeconds());
+    }
     m_nextPlanCheck = Now() + m_random->GetValue(0.0, m_planCheckInterval.GetSeconds());
     m_lastIntent.reset();
     m_sendIntents = m_intentSending == INTENTS_ALWAYS ||
@@ -369,6 +391,19 @@ MscmApplication::TrackIntent()
         return;
     }
     const double now = Now();
+    if (m_intentPolicy == INTENT_PERIODIC)
+    {
+        if (now + 1e-9 >= m_nextIntentTime)
+        {
+            // Due times keep their grid, so the average rate is exactly 1 / IntentPeriod.
+            const double period = m_intentPeriod.GetSeconds();
+            m_nextIntentTime +=
+                period * std::max(1.0, std::ceil((now + 1e-9 - m_nextIntentTime) / period));
+            ComputePlan();
+            SendIntent();
+        }
+        return;
+    }
     if (now - m_lastIntentTime + 1e-9 >= m_intentInterval.GetSeconds() || !m_lastIntent)
     {
         if (now - m_lastIntentTime + 1e-9 >= m_intentInterval.GetSeconds())
@@ -483,6 +518,7 @@ MscmApplication::Receive(const MscmDecoder::Decoded& d)
     m_rxTrace(m_vehicle, m, d.bytes);
     if (m.type == MscmMessage::INTENT)
     {
+        stats.intentLatency.Add(Now() - m.timestamp);
         if (!stats.intentsDelivered.empty())
         {
             auto bin = static_cast<size_t>(m_controller->Distance(m.source, m_vehicle) /

@@ -57,6 +57,16 @@ class MscmApplication : public Application, private MscmAgent::Actions
         INTENTS_NEVER   //!< never
     };
 
+    /// When the vehicle sends an Intent (attribute IntentPolicy).
+    enum IntentPolicy
+    {
+        /// Tracking trajectories: when the vehicle leaves what its last Intent announced (or
+        /// its plan does), and at least every IntentInterval.
+        INTENT_TRACKING,
+        /// Every IntentPeriod, whatever the vehicle does (the classic fixed-rate rule).
+        INTENT_PERIODIC
+    };
+
     /// \return whether this vehicle broadcasts Intents (valid once started)
     bool IsSendingIntents() const
     {
@@ -222,6 +232,9 @@ class MscmApplication : public Application, private MscmAgent::Actions
     IntentSending m_intentSending; //!< SendIntents: auto, true or false
     bool m_sendIntents = false;    //!< whether the vehicle sends Intents (from m_intentSending)
     Time m_intentInterval;         //!< Intent at least this often
+    IntentPolicy m_intentPolicy;   //!< tracking or periodic
+    Time m_intentPeriod;           //!< periodic: time between two Intents
+    double m_nextIntentTime = 0.0; //!< periodic: the next Intent is due [s]
     double m_intentPosition;       //!< tracking threshold on position [m]
     double m_intentSpeed;          //!< tracking threshold on speed [m/s]
     Time m_planCheckInterval;      //!< plan-versus-Intent comparison period

@@ -48,6 +48,20 @@ MscmStatistics::Print(std::ostream& os) const
         }
         os << "\n";
     }
+    os << std::fixed << std::setprecision(1);
+    for (const auto& [name, h] :
+         {std::pair<const char*, const LogHistogram*>{"Intent latency", &intentLatency},
+          {"Request->Response", &responseLatency},
+          {"Intent age at use", &intentAge}})
+    {
+        if (h->GetCount() == 0)
+        {
+            continue;
+        }
+        os << name << " [ms]: mean " << h->GetMean() * 1e3 << ", p50 "
+           << h->GetPercentile(0.5) * 1e3 << ", p95 " << h->GetPercentile(0.95) * 1e3 << ", p99 "
+           << h->GetPercentile(0.99) * 1e3 << " (" << h->GetCount() << ")\n";
+    }
     os.flags(flags);
     os.precision(precision);
 }

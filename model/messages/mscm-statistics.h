@@ -7,6 +7,9 @@
 
 #include "mscm-message.h"
 
+#include "ns3/log-histogram.h"
+
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <ostream>
@@ -49,6 +52,27 @@ struct MscmStatistics
     double distanceBin = 100.0;             //!< width of the Intent delivery bins [m]
     std::vector<uint64_t> intentsInRange;   //!< per bin: (Intent, vehicle in the bin) pairs
     std::vector<uint64_t> intentsDelivered; //!< per bin: of those, Intents decoded there
+
+    /// End-to-end latency of every Intent received: reception time minus the Intent's
+    /// timestamp as decoded (J3186 timestamps have 1 ms resolution, rounded down) [s].
+    LogHistogram intentLatency{1e-5, 100.0, 0.002};
+    /// HV: from the coordination's first Request (the trigger) to its first Response [s].
+    LogHistogram responseLatency{1e-5, 100.0, 0.002};
+    /// Intent age at use: for every Intent a trigger check's intent-v2x forecast followed,
+    /// the check's time minus the Intent's timestamp [s].
+    LogHistogram intentAge{1e-5, 100.0, 0.002};
+    /// The same ages in bins of AGE_BIN (the last bin: everything beyond).
+    std::array<uint64_t, 21> intentAgeBins{};
+    /// Width of the Intent age bins [s].
+    static constexpr double AGE_BIN = 0.1;
+
+    /// \param age an Intent's age at use [s]
+    void AddIntentAge(double age)
+    {
+        intentAge.Add(age);
+        const auto b = static_cast<size_t>(std::max(0.0, age) / AGE_BIN);
+        ++intentAgeBins[std::min(b, intentAgeBins.size() - 1)];
+    }
 
     /**
      * \brief Prints the run's message summary: per type sent, received and bytes; malformed

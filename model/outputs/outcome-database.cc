@@ -85,6 +85,7 @@ CREATE TABLE IF NOT EXISTS coordinations (
     requests_sent INTEGER NOT NULL,
     responses_received INTEGER NOT NULL,
     confirmations_sent INTEGER NOT NULL,
+    response_time_s REAL,
     PRIMARY KEY (run_id, coordination_id)
 );
 CREATE TABLE IF NOT EXISTS messages (
@@ -127,6 +128,16 @@ CREATE TABLE IF NOT EXISTS lanes (
     lane_changes_per_veh_h REAL,
     PRIMARY KEY (run_id, direction, lane)
 );
+CREATE TABLE IF NOT EXISTS latency (
+    run_id TEXT NOT NULL,
+    phase TEXT NOT NULL CHECK (phase IN ('measured', 'warmup')),
+    metric TEXT NOT NULL,
+    lower REAL,
+    upper REAL,
+    count INTEGER NOT NULL,
+    value REAL
+);
+CREATE INDEX IF NOT EXISTS latency_run ON latency (run_id, metric);
 CREATE TABLE IF NOT EXISTS vehicles (
     run_id TEXT NOT NULL,
     vehicle INTEGER NOT NULL,
@@ -164,6 +175,7 @@ const char* const g_tables[] = {"coordinations",
                                 "message_ignored",
                                 "intent_delivery",
                                 "lanes",
+                                "latency",
                                 "vehicles",
                                 "fleet",
                                 "channel_metrics",
@@ -584,6 +596,51 @@ OutcomeDatabase::WriteMessages(const std::string& runId,
             .Run();
     }
 
+    Statement lat(m_db,
+                  "INSERT INTO latency (run_id, phase, metric, lower, upper, count, value) "
+                  "VALUES (?, ?, ?, ?, ?, ?, ?)");
+    for (const auto& [name, h] :
+         {std::pair<std::string, const LogHistogram*>{"intent_latency", &messages.intentLatency},
+          {"request_response", &messages.responseLatency},
+          {"intent_age", &messages.intentAge}})
+    {
+        const uint64_t n = h->GetCount();
+        for (const auto& [suffix, q] : {std::pair<const char*, double>{"_mean", -1.0},
+                                        {"_p50", 0.5},
+                                        {"_p95", 0.95},
+                                        {"_p99", 0.99}})
+        {
+            lat.Bind(1, runId)
+                .Bind(2, phase)
+                .Bind(3, name + suffix)
+                .Bind(4, NAN)
+                .Bind(5, NAN)
+                .Bind(6, n)
+                .Bind(7,
+                      n == 0    ? NAN
+                      : q < 0.0 ? h->GetMean()
+                                : h->GetPercentile(q))
+                .Run();
+        }
+    }
+    uint64_t ages = 0;
+    for (uint64_t c : messages.intentAgeBins)
+    {
+        ages += c;
+    }
+    for (size_t b = 0; b < messages.intentAgeBins.size(); ++b)
+    {
+        const bool last = b + 1 == messages.intentAgeBins.size();
+        lat.Bind(1, runId)
+            .Bind(2, phase)
+            .Bind(3, "intent_age_hist")
+            .Bind(4, b * MscmStatistics::AGE_BIN)
+            .Bind(5, last ? NAN : (b + 1) * MscmStatistics::AGE_BIN)
+            .Bind(6, messages.intentAgeBins[b])
+            .Bind(7, ages ? static_cast<double>(messages.intentAgeBins[b]) / ages : NAN)
+            .Run();
+    }
+
     Statement d(m_db,
                 "INSERT INTO intent_delivery (run_id, phase, bin, from_m, to_m, in_range, "
                 "delivered) VALUES (?, ?, ?, ?, ?, ?, ?)");
@@ -615,8 +672,9 @@ OutcomeDatabase::CompleteRun(const Run& run, const Results& r)
                     "INSERT INTO coordinations (run_id, coordination_id, hv, rv, direction, "
                     "from_lane, target_lane, trigger_time_s, trigger_x_m, intended_lc_time_s, "
                     "completion_time_s, timeout_time_s, actual_lc_time_s, end_time_s, outcome, "
-                    "reason, requests_sent, responses_received, confirmations_sent) VALUES (?, ?, "
-                    "?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+                    "reason, requests_sent, responses_received, confirmations_sent, "
+                    "response_time_s) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, "
+                    "?, ?, ?)");
         for (const CoordinationRecord& k : r.coordinations)
         {
             c.Bind(1, run.runId)
@@ -641,6 +699,7 @@ OutcomeDatabase::CompleteRun(const Run& run, const Results& r)
                 .Bind(17, k.requests)
                 .Bind(18, k.responses)
                 .Bind(19, k.confirmations)
+                .Bind(20, k.responseTime)
                 .Run();
         }
 

@@ -291,6 +291,16 @@ IntentV2xPredictor::Predict(const TrafficState& world,
                             PredictedScene& scene)
 {
     Forecast(world, ego, horizon, scene, false);
+    if (m_ageObserver)
+    {
+        for (const ReceivedIntent* in : m_follow)
+        {
+            if (in)
+            {
+                m_ageObserver(world.GetTime() - in->GetTimestamp());
+            }
+        }
+    }
 }
 
 void

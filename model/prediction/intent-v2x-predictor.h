@@ -13,6 +13,7 @@
 #include "ns3/traffic-stepper.h"
 
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <vector>
 
@@ -103,6 +104,16 @@ class IntentV2xPredictor : public TrajectoryPredictor
                  uint32_t ego,
                  double horizon,
                  PredictedScene& scene) override;
+
+    /**
+     * \brief Intent age at use: after every Predict (not Plan), called once per Intent the
+     * forecast followed with its age, the state's time minus the Intent's timestamp.
+     * \param observer the callback (empty: none)
+     */
+    void SetAgeObserver(std::function<void(double)> observer)
+    {
+        m_ageObserver = std::move(observer);
+    }
 
     /**
      * \brief The ego's planned trajectory (what its Intents carry), from the same computation
@@ -249,7 +260,8 @@ class IntentV2xPredictor : public TrajectoryPredictor
     std::vector<uint32_t> m_snapLane; //!< per window vehicle: its Intent's lane now
     PredictedScene m_planScene;       //!< scratch scene of Plan
     uint32_t m_lastHeard = 0;         //!< heard vehicles in the last window
-    uint32_t m_lastSensedOnly = 0;    //!< sensed-only vehicles in the last window
+    std::function<void(double)> m_ageObserver; //!< Intent ages at use (empty: none)
+    uint32_t m_lastSensedOnly = 0;             //!< sensed-only vehicles in the last window
 };
 
 } // namespace ns3
