@@ -29,6 +29,7 @@ bins with the loss causes, and DIR/channel-pdr.png and .pdf.
 """
 
 import argparse
+import collections
 import csv
 import json
 import math
@@ -39,6 +40,12 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import outcomes  # noqa: E402
 
+try:
+    import numpy as np
+    from scipy import stats
+except ImportError:  # main() runs Debian's python3 instead or says what to install
+    np = stats = None
+
 # Published reference figures, no-obstacle scenario: (density, predictor) ->
 # (successful /veh/h, unsuccessful /veh/h, % successful).
 PUBLISHED = {
@@ -48,72 +55,75 @@ PUBLISHED = {
     (25.0, "intent"): (6.2, 1.6, 79.1),
 }
 
-# Two-sided 95 % quantiles of Student's t by degrees of freedom.
-T975 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306,
-        9: 2.262, 10: 2.228, 11: 2.201, 12: 2.179, 13: 2.160, 14: 2.145, 15: 2.131, 16: 2.120,
-        17: 2.110, 18: 2.101, 19: 2.093, 20: 2.086, 21: 2.080, 22: 2.074, 23: 2.069, 24: 2.064,
-        25: 2.060, 26: 2.056, 27: 2.052, 28: 2.048, 29: 2.045, 30: 2.042, 40: 2.021, 60: 2.000,
-        120: 1.980}
+def require_libraries():
+    """Raises ImportError with what to install when numpy or scipy is missing."""
+    if np is None or stats is None:
+        raise ImportError("scenarios/report.py needs numpy and scipy: apt-get install "
+                          "python3-numpy python3-scipy (utils/bootstrap.sh installs them; they "
+                          "belong to /usr/bin/python3)")
 
 
 def t975(df):
-    """Student's t quantile (0.975) for df degrees of freedom (interpolated in 1/df)."""
+    """Student's t quantile 0.975 (two-sided 95 %) for df degrees of freedom (scipy)."""
+    require_libraries()
     if df < 1:
         raise ValueError("df must be >= 1")
-    if df in T975:
-        return T975[df]
-    keys = sorted(T975)
-    if df > keys[-1]:
-        lo, hi, tlo, thi = keys[-1], math.inf, T975[keys[-1]], 1.960
-    else:
-        lo = max(k for k in keys if k < df)
-        hi = min(k for k in keys if k > df)
-        tlo, thi = T975[lo], T975[hi]
-    f = (1.0 / lo - 1.0 / df) / (1.0 / lo - (0.0 if hi == math.inf else 1.0 / hi))
-    return tlo + f * (thi - tlo)
+    return float(stats.t.ppf(0.975, df))
 
 
 def pooled_ratio(ys, xs):
-    """Pooled ratio sum(ys)/sum(xs) and the half-width of its 95 % CI across the runs (None
-    with fewer than two runs). Returns (None, None) if sum(xs) is 0."""
-    n = len(xs)
-    sx = float(sum(xs))
-    if n == 0 or sx == 0.0:
+    """Pooled ratio R = sum(ys)/sum(xs) over n runs and the half-width of its 95 % CI across
+    the runs, the ratio estimator: SE = sqrt(sum((y_i - R x_i)^2) / (n (n - 1))) / mean(x),
+    half-width t(0.975, n - 1) SE (None with fewer than two runs). (None, None) if sum(xs)
+    is 0."""
+    require_libraries()
+    y = np.asarray(ys, dtype=float)
+    x = np.asarray(xs, dtype=float)
+    n = len(x)
+    if n == 0 or x.sum() == 0.0:
         return None, None
-    r = sum(ys) / sx
+    r = y.sum() / x.sum()
     if n < 2:
-        return r, None
-    mean_x = sx / n
-    s2 = sum((y - r * x) ** 2 for y, x in zip(ys, xs)) / (n - 1)
-    se = math.sqrt(s2 / n) / mean_x
-    return r, t975(n - 1) * se
+        return float(r), None
+    se = math.sqrt(np.sum((y - r * x) ** 2) / (n * (n - 1))) / x.mean()
+    return float(r), t975(n - 1) * se
 
 
-def percentile(sorted_values, q):
-    """Nearest-rank percentile, as highway-intent prints it."""
-    if not sorted_values:
+def percentile(values, q):
+    """The q-quantile (0..1) of values, None if there are none: numpy's "inverted_cdf" method,
+    the nearest rank max(1, ceil(q n)) of the sorted values, as the database's percentiles
+    (channel_metrics cbr_p*, irt_p*, access_delay_p*) are defined. A value of the sample,
+    never an interpolation between two."""
+    require_libraries()
+    if len(values) == 0:
         return None
-    k = min(len(sorted_values) - 1, int(math.floor(q * (len(sorted_values) - 1) + 0.5)))
-    return sorted_values[k]
+    return float(np.percentile(np.asarray(values, dtype=float), 100.0 * q,
+                               method="inverted_cdf"))
 
 
 # The radio of a run as columns of `runs` (schema 3 on; NULL on the ideal channel), with the
 # program option each one is recorded as in the parameters.
 RADIO_COLUMNS = [("radio", "radio"), ("propagation", "propagation"),
                  ("shadowing_db", "shadowing"), ("shadowing_distance_m", "shadowingDistance")]
+# Further columns of `runs` that tell configurations apart: the equipped share of the vehicles.
+RUN_COLUMNS = RADIO_COLUMNS + [("penetration", "penetration")]
 
 
 def radio_of(run):
-    """The radio columns of a run row as {option name: value} (None where NULL). A database
-    of an older schema has no such columns: the parameters' options stand in for them."""
+    """The columns of RUN_COLUMNS of a run row as {option name: value} (None where NULL). A
+    database of an older schema lacks some of them: the parameters' options stand in for
+    those (None where the option was not recorded either)."""
     have = run.keys()
-    if "radio" not in have:
-        options = json.loads(run["parameters"]).get("options", {})
-        return {option: options.get(option) for _, option in RADIO_COLUMNS}
+    options = None
     out = {}
-    for column, option in RADIO_COLUMNS:
-        value = run[column]
-        out[option] = "%g" % value if isinstance(value, float) else value
+    for column, option in RUN_COLUMNS:
+        if column in have:
+            value = run[column]
+            out[option] = "%g" % value if isinstance(value, float) else value
+        else:
+            if options is None:
+                options = json.loads(run["parameters"]).get("options", {})
+            out[option] = options.get(option)
     return out
 
 
@@ -146,12 +156,14 @@ def load_groups(con):
     return groups
 
 
-def distinguishing(groups):
-    """For each group, the parameters (besides scenario, density, predictor) whose values
-    differ between groups: {group: "name=value, ..."}. An attribute that varies in step
-    with a program option (DPred with dPred, Obstacle with scenario) is left to the option."""
+def varying(groups):
+    """The parameters (besides scenario, density, predictor) whose values differ between
+    groups, and every group's values: (names, {group: {name: value}}). An attribute that
+    varies in step with a program option (DPred with dPred, Obstacle with scenario) is left to
+    the option; a radio option is absent from a group that has no radio (ideal channel)."""
     flat = {}
     radio_options = [option for _, option in RADIO_COLUMNS]
+    run_options = [option for _, option in RUN_COLUMNS]
     for cid, g in groups.items():
         params = json.loads(g["runs"][0]["parameters"])
         values = {}
@@ -159,10 +171,11 @@ def distinguishing(groups):
             for k, v in entries.items():
                 if section == "global" and k in ("RngRun", "RngSeed"):
                     continue
-                if section == "options" and k in ["db", "quiet", "pcap", "channelMetrics"] + radio_options:
+                if section == "options" and k in ["db", "quiet", "pcap", "channelMetrics"] + run_options:
                     continue
                 values[k if section == "options" else "%s::%s" % (section, k)] = v
-        # The radio from its columns: absent (not "-") where the run has none (ideal channel).
+        # The radio (and penetration) from its columns: absent (not "-") where the run has
+        # none (ideal channel).
         values.update({k: v for k, v in radio_of(g["runs"][0]).items() if v is not None})
         flat[cid] = values
     keys = set()
@@ -175,23 +188,32 @@ def distinguishing(groups):
             seen.discard(None)  # no radio is told apart by the channel option
         return len(seen) > 1
 
-    varying = sorted(k for k in keys if varies(k))
-    options = [k for k in varying if "::" not in k]
+    varying_keys = sorted(k for k in keys if varies(k))
+    options = [k for k in varying_keys if "::" not in k]
 
     def same_axis(a, b):
         pairs = {(v.get(a), v.get(b)) for v in flat.values()}
         return len(pairs) == len({x for x, _ in pairs}) == len({y for _, y in pairs})
 
     shown = [k for k in options if k not in ("scenario", "density", "predictor")]
-    shown += [k for k in varying if "::" in k and not any(same_axis(o, k) for o in options)]
-    return {cid: ", ".join("%s=%s" % (k, flat[cid].get(k, "-")) for k in shown
-                           if not (k in radio_options and k not in flat[cid]))
-            for cid in groups}
+    shown += [k for k in varying_keys if "::" in k and not any(same_axis(o, k) for o in options)]
+    return shown, {cid: {k: flat[cid][k] for k in shown if k in flat[cid]} for cid in groups}
+
+
+def distinguishing(groups):
+    """For each group, the parameters (besides scenario, density, predictor) whose values
+    differ between groups: {group: "name=value, ..."} (see varying)."""
+    shown, values = varying(groups)
+    radio_options = [option for _, option in RADIO_COLUMNS]
+    return {cid: ", ".join("%s=%s" % (k, v.get(k, "-")) for k in shown
+                           if not (k in radio_options and k not in v))
+            for cid, v in values.items()}
 
 
 def summarize(groups):
     """One row of figures per group (dicts), ordered by scenario, density, predictor."""
     labels = distinguishing(groups)
+    _, axes = varying(groups)
     rows = []
     for cid, g in groups.items():
         runs = g["runs"]
@@ -210,7 +232,7 @@ def summarize(groups):
         row = {
             "scenario": first["scenario"], "density": first["density"],
             "predictor": first["predictor"], "variant": labels[cid], "config_id": g["config_id"],
-            "group": cid,
+            "group": cid, "axes": axes[cid],
             "runs": len(runs), "vehicle_hours": sum(vh), "coordinations": sum(total),
             "successful": sum(ok), "unsuccessful": sum(bad),
             "negotiation_failed": sum(neg), "execution_failed": sum(exe),
@@ -310,61 +332,26 @@ def write_csv(rows, path):
             w.writerow({k: ("" if r.get(k) is None else r.get(k)) for k in CSV_FIELDS})
 
 
-def plot(groups, rows, out_dir):
-    """One figure per scenario: a panel per density, a histogram (as a PDF) per predictor."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    by_cid = {r["group"]: r for r in rows}
-    written = []
-    for scenario in sorted({r["scenario"] for r in rows}):
-        densities = sorted({r["density"] for r in rows if r["scenario"] == scenario})
-        fig, axes = plt.subplots(1, len(densities), figsize=(5.5 * len(densities), 4),
-                                 squeeze=False, sharey=True)
-        for ax, density in zip(axes[0], densities):
-            cells = [(by_cid[c], g["offsets"]) for c, g in groups.items()
-                     if by_cid[c]["scenario"] == scenario and by_cid[c]["density"] == density]
-            cells.sort(key=lambda rc: (rc[0]["predictor"], rc[0]["variant"]))
-            values = [v for _, offs in cells for v in offs]
-            if values:
-                lo = math.floor(min(values) * 10 - 0.5) / 10 - 0.05
-                hi = math.ceil(max(values) * 10 + 0.5) / 10 + 0.05
-                # Offsets are multiples of the 0.1 s traffic step: one bin per step.
-                bins = [lo + 0.1 * k for k in range(int(round((hi - lo) / 0.1)) + 1)]
-            for r, offs in cells:
-                label = r["predictor"] + (" (%s)" % r["variant"] if r["variant"] else "")
-                if offs:
-                    ax.hist(offs, bins=bins, density=True, histtype="step", linewidth=1.5,
-                            label="%s, %d lane changes" % (label, len(offs)))
-            # Log scale: intent's single peak and the baseline's long tails on one axis.
-            ax.set_yscale("log")
-            ax.set_title("%s, %g veh/km/lane" % (scenario, density))
-            ax.set_xlabel("intended - actual lane-change time [s]")
-            ax.grid(alpha=0.3)
-            if values:
-                ax.legend(fontsize="small")
-        axes[0][0].set_ylabel("probability density [1/s]")
-        fig.tight_layout()
-        for ext in ("png", "pdf"):
-            path = os.path.join(out_dir, "lane-change-offset-%s.%s" % (scenario, ext))
-            fig.savefig(path, dpi=150)
-            written.append(path)
-        plt.close(fig)
-    return written
+# ---------------------------------------------------------------------------------------------
+# Channel metrics
 
 
 CHANNEL_CAUSES = ["received", "below_sensitivity", "receiver_busy", "propagation", "collision"]
+# Histograms of channel_metrics (rows per bin [lower, upper), count: samples in the bin).
+HISTOGRAMS = ["cbr_hist", "intent_age_hist"]
 
 
 def load_channel(con, groups, rows):
-    """Pooled channel metrics per configuration and radio, [] without the table:
-    dicts with the row's scenario, density, predictor, variant, radio, runs and bins
-    ([(lower, upper, potential, {cause: count})])."""
+    """Channel metrics per configuration and radio, [] without the table: dicts with the
+    row's scenario, density, predictor, variant, radio, runs (with metrics of the radio),
+    bins (pooled: [(lower, upper, potential, {cause: count})]), pdr_runs ([(lower, upper,
+    [received per run], [potential per run])]) and hists ({metric: [(lower, upper, [count per
+    run])]} over the runs with rows of the metric, for the HISTOGRAMS present)."""
     tables = {r[0] for r in con.execute("SELECT name FROM sqlite_master WHERE type='table'")}
     if "channel_metrics" not in tables:
         return []
     by_cid = {r["group"]: r for r in rows}
+    metrics = ["potential", "pdr"] + CHANNEL_CAUSES[1:] + HISTOGRAMS
     out = []
     for cid, g in groups.items():
         ids = [r["run_id"] for r in g["runs"]]
@@ -373,22 +360,39 @@ def load_channel(con, groups, rows):
             "SELECT DISTINCT radio FROM channel_metrics WHERE run_id IN (%s) ORDER BY radio"
             % marks, ids)]
         for radio in radios:
-            bins = {}
-            for metric, lower, upper, count in con.execute(
-                    "SELECT metric, lower, upper, sum(count) FROM channel_metrics WHERE radio = ? "
-                    "AND lower IS NOT NULL AND metric IN ('potential', 'pdr', %s) AND run_id IN "
-                    "(%s) GROUP BY metric, lower, upper"
-                    % (",".join("'%s'" % c for c in CHANNEL_CAUSES[1:]), marks), [radio] + ids):
-                b = bins.setdefault((lower, upper), {"potential": 0})
-                b["received" if metric == "pdr" else metric] = count
-            runs = con.execute("SELECT count(DISTINCT run_id) FROM channel_metrics WHERE radio = ? "
-                               "AND run_id IN (%s)" % marks, [radio] + ids).fetchone()[0]
+            runs = [x[0] for x in con.execute(
+                "SELECT DISTINCT run_id FROM channel_metrics WHERE radio = ? AND run_id IN (%s) "
+                "ORDER BY run_id" % marks, [radio] + ids)]
+            # {metric: {(lower, upper): {run_id: count}}}
+            found = {}
+            for run_id, metric, lower, upper, count in con.execute(
+                    "SELECT run_id, metric, lower, upper, count FROM channel_metrics WHERE "
+                    "radio = ? AND lower IS NOT NULL AND metric IN (%s) AND run_id IN (%s)"
+                    % (",".join("'%s'" % m for m in metrics), marks), [radio] + ids):
+                cell = found.setdefault(metric, {}).setdefault((lower, upper), {})
+                cell[run_id] = cell.get(run_id, 0) + count
+
+            def per_run(metric, edges, among):
+                return [found.get(metric, {}).get(edges, {}).get(x, 0) for x in among]
+
+            edges = sorted(set(found.get("potential", {})) | set(found.get("pdr", {})))
+            pdr_runs = [(lo, hi, per_run("pdr", (lo, hi), runs), per_run("potential", (lo, hi), runs))
+                        for lo, hi in edges]
+            bins = [(lo, hi, sum(per_run("potential", (lo, hi), runs)),
+                     {c: sum(per_run("pdr" if c == "received" else c, (lo, hi), runs))
+                      for c in CHANNEL_CAUSES})
+                    for lo, hi in edges]
+            hists = {}
+            for metric in HISTOGRAMS:
+                if metric not in found:
+                    continue
+                among = sorted({x for cell in found[metric].values() for x in cell})
+                hists[metric] = [(lo, hi, per_run(metric, (lo, hi), among))
+                                 for lo, hi in sorted(found[metric])]
             r = by_cid[cid]
             out.append({"scenario": r["scenario"], "density": r["density"],
-                        "predictor": r["predictor"], "variant": r["variant"], "radio": radio,
-                        "runs": runs,
-                        "bins": [(lo, hi, b["potential"], {c: b.get(c, 0) for c in CHANNEL_CAUSES})
-                                 for (lo, hi), b in sorted(bins.items())]})
+                        "predictor": r["predictor"], "variant": r["variant"],
+                        "axes": r["axes"], "radio": radio, "runs": len(runs), "bins": bins, "pdr_runs": pdr_runs, "hists": hists})
     out.sort(key=lambda c: (c["scenario"], c["density"], c["predictor"], c["variant"],
                             c["radio"]))
     return out
@@ -406,8 +410,36 @@ def channel_pdr(c, lower, upper):
     return k / n if n else None
 
 
+def pdr_by_bin(c):
+    """[(lower, upper, PDR, half-width of its 95 % CI across runs or None)] of the bins with
+    potential receptions (pooled ratio of received over potential receptions)."""
+    out = []
+    for lo, hi, received, potential in c["pdr_runs"]:
+        pdr, ci = pooled_ratio(received, potential)
+        if pdr is not None:
+            out.append((lo, hi, pdr, ci))
+    return out
+
+
+def hist_shares(bins):
+    """[(lower, upper, share, CI half-width or None)] of a histogram [(lower, upper, [count
+    per run])]: per bin the pooled share of all samples (ratio estimator across the runs, the
+    samples of each run as its x). [] without samples."""
+    if not bins:
+        return []
+    totals = [sum(b[2][i] for b in bins) for i in range(len(bins[0][2]))]
+    if sum(totals) == 0:
+        return []
+    out = []
+    for lo, hi, counts in bins:
+        share, ci = pooled_ratio(counts, totals)
+        out.append((lo, hi, share, ci))
+    return out
+
+
 def channel_markdown(channel, step=100.0):
     """PDR by distance in `step` bands, one column per configuration and radio."""
+    channel = [c for c in channel if c["bins"]]
     top = max(hi for c in channel for _, hi, _, _ in c["bins"])
     out = ["### packet delivery ratio by distance (channel metrics)", "",
            "| distance [m] | " + " | ".join(channel_label(c) for c in channel) + " |",
@@ -425,51 +457,339 @@ def channel_markdown(channel, step=100.0):
 
 def write_channel_csv(channel, path):
     fields = ["scenario", "density", "predictor", "variant", "radio", "runs", "from_m", "to_m",
-              "potential", "pdr"] + CHANNEL_CAUSES[1:]
+              "potential", "pdr"] + CHANNEL_CAUSES[1:] + ["pdr_ci"]
     with open(path, "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(fields)
         for c in channel:
+            ci = {(lo, hi): x for lo, hi, _, x in pdr_by_bin(c)}
             for lo, hi, n, x in c["bins"]:
                 w.writerow([c["scenario"], c["density"], c["predictor"], c["variant"], c["radio"],
                             c["runs"], lo, hi, n, "" if not n else x["received"] / n]
-                           + ["" if not n else x[k] / n for k in CHANNEL_CAUSES[1:]])
+                           + ["" if not n else x[k] / n for k in CHANNEL_CAUSES[1:]]
+                           + ["" if ci.get((lo, hi)) is None else ci[(lo, hi)]])
 
 
-def plot_channel(channel, out_dir):
+def write_hist_csv(channel, metric, path):
+    """One histogram metric of every configuration and radio: the pooled share per bin."""
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["scenario", "density", "predictor", "variant", "radio", "runs", "lower",
+                    "upper", "count", "share", "share_ci"])
+        for c in channel:
+            bins = c["hists"].get(metric, [])
+            for (lo, hi, counts), (_, _, share, ci) in zip(bins, hist_shares(bins) or
+                                                           [(0, 0, None, None)] * len(bins)):
+                w.writerow([c["scenario"], c["density"], c["predictor"], c["variant"],
+                            c["radio"], len(counts), lo, hi, sum(counts),
+                            "" if share is None else share, "" if ci is None else ci])
+
+
+# ---------------------------------------------------------------------------------------------
+# Plots: one figure per file, 3.5 in wide (a paper column), PNG and PDF
+
+
+Plot = collections.namedtuple("Plot", "name files figure")
+
+COLUMN_WIDTH_IN = 3.5
+STYLE = {"font.size": 8, "axes.labelsize": 8, "axes.titlesize": 8, "legend.fontsize": 6.5,
+         "xtick.labelsize": 7, "ytick.labelsize": 7, "lines.linewidth": 1.0,
+         "lines.markersize": 3.5, "errorbar.capsize": 2.0, "axes.grid": True, "grid.alpha": 0.3,
+         "pdf.fonttype": 42, "ps.fonttype": 42}
+MARKERS = ["o", "s", "^", "v", "D", "P", "X", "<", ">"]
+
+# The axes a campaign sweeps: option -> (axis label with its unit, scale of the values; None:
+# the values are categories).
+AXES = {
+    "density": ("density [veh/km/lane]", 1.0),
+    "penetration": ("penetration (equipped vehicles) [%]", 100.0),
+    "dataRate": ("802.11p data rate [Mb/s]", 1.0),
+    "intentRate": ("Intent rate [Hz]", 1.0),
+    "intentPolicy": ("Intent policy", None),
+    "dPred": ("intent window ahead (dPred) [m]", 1.0),
+    "truckShare": ("truck share [%]", 100.0),
+    "txPower": ("transmit power [dBm]", 1.0),
+    "rxSensitivity": ("receiver sensitivity [dBm]", 1.0),
+    "floor": ("interference floor [dBm]", 1.0),
+    "shadowing": ("shadowing deviation [dB]", 1.0),
+    "shadowingDistance": ("shadowing decorrelation distance [m]", 1.0),
+    "length": ("road length [m]", 1.0),
+    "duration": ("measured time [s]", 1.0),
+    "warmup": ("warm-up [s]", 1.0),
+}
+# % successful and successful coordinations per vehicle-hour against the swept axis.
+SWEEPS = [("successful-percent", "percent_successful", "successful coordinations [%]"),
+          ("successful-per-veh-h", "successful_per_veh_h",
+           "successful coordinations\nper vehicle-hour [1/(veh h)]")]
+PREDICTOR_ORDER = {"baseline": 0, "baseline-ca": 1, "intent": 2, "intent-v2x": 3}
+
+
+def pyplot():
+    """matplotlib's pyplot on the file-only Agg backend (ImportError if not installed)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    return plt
 
-    fig, ax = plt.subplots(figsize=(6.5, 4))
-    for c in channel:
-        pts = [((lo + hi) / 2, x["received"] / n) for lo, hi, n, x in c["bins"] if n]
-        ax.plot([p[0] for p in pts], [p[1] for p in pts], marker=".", label=channel_label(c))
-    ax.set_xlabel("sender-receiver distance at send time [m]")
-    ax.set_ylabel("packet delivery ratio")
-    ax.set_ylim(0, 1.02)
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize="small")
-    fig.tight_layout()
-    written = []
+
+
+
+def figure(plt, labels):
+    """A figure one column wide: the plot on top, the legend of `labels` below it (two
+    columns of short labels, one of long ones)."""
+    entries = max(1, len(labels))
+    columns = 2 if entries > 1 and max(len(t) for t in labels) <= 30 else 1
+    rows = math.ceil(entries / columns)
+    legend_in = 0.12 * rows + 0.08
+    fig, (ax, lax) = plt.subplots(2, 1, figsize=(COLUMN_WIDTH_IN, 2.3 + legend_in),
+                                  height_ratios=[2.3, legend_in], layout="constrained")
+    lax.axis("off")
+    return fig, ax, lax, columns
+
+
+def finish(fig, ax, lax, columns, out_dir, name):
+    """The legend below the plot; writes name.png and name.pdf; returns the Plot."""
+    handles, labels = ax.get_legend_handles_labels()
+    if handles:
+        lax.legend(handles, labels, loc="upper center", ncol=columns, frameon=False,
+                   borderaxespad=0.0, handlelength=2.2)
+    files = []
     for ext in ("png", "pdf"):
-        path = os.path.join(out_dir, "channel-pdr.%s" % ext)
-        fig.savefig(path, dpi=150)
-        written.append(path)
-    plt.close(fig)
-    return written
+        path = os.path.join(out_dir, "%s.%s" % (name, ext))
+        fig.savefig(path, dpi=300)
+        files.append(path)
+    return Plot(name, files, fig)
 
 
-def have_matplotlib():
+def compact_labels(parts):
+    """Labels of the lines of one figure from their parts (lists of equal length): the parts
+    that differ between lines, and the parts common to all of them (for the title)."""
+    if not parts:
+        return [], []
+    same = [all(p[i] == parts[0][i] for p in parts) for i in range(len(parts[0]))]
+    common = [t for t, s in zip(parts[0], same) if s and t]
+    if all(same):
+        return [", ".join(common)] * len(parts), common
+    return [", ".join(t for t, s in zip(p, same) if not s and t) for p in parts], common
+
+
+def channel_parts(c):
+    return ([c["scenario"], "%g veh/km/lane" % c["density"], c["predictor"]]
+            + ["%s=%s" % (k, v) for k, v in sorted(c["axes"].items())] + [c["radio"]])
+
+
+def errorbars(ax, xs, points, label, marker, **kw):
+    """points: [(y, half-width or None)] at xs; a missing half-width draws no bar."""
+    ys = [p[0] for p in points]
+    err = [float("nan") if p[1] is None else p[1] for p in points]
+    if all(p[1] is None for p in points):
+        err = None  # (matplotlib 3.6 fails on intervals that are all NaN)
+    return ax.errorbar(xs, ys, yerr=err, marker=marker, label=label, elinewidth=0.7,
+                       capthick=0.7, **kw)
+
+
+def number(text):
     try:
-        import matplotlib  # noqa: F401
-    except ImportError:
-        return False
-    return True
+        return float(text)
+    except (TypeError, ValueError):
+        return None
+
+
+def sweep_axis(rows):
+    """The swept axis of the rows of one scenario: (name, label, scale or None for
+    categories, other varying names). The parameter beyond density with the most values (the
+    order of AXES breaks ties), else density."""
+    names = sorted({k for r in rows for k in r["axes"]})
+    counts = {k: len({r["axes"].get(k) for r in rows}) for k in names}
+    names = [k for k in names if counts[k] > 1]
+    if not names:
+        return "density", AXES["density"][0], 1.0, []
+    order = list(AXES)
+    names.sort(key=lambda k: (-counts[k], order.index(k) if k in order else len(order), k))
+    x = names[0]
+    label, scale = AXES.get(x, (x, 1.0))
+    if scale is not None and any(number(r["axes"].get(x)) is None for r in rows):
+        scale = None  # not all numbers: categories
+    return x, label, scale, names[1:]
+
+
+def plot_sweeps(rows, out_dir):
+    """Per scenario, % successful and successful coordinations per vehicle-hour against the
+    swept axis, one line per predictor and density (and value of any other varying
+    parameter), with 95 % intervals."""
+    plt = pyplot()
+    plots = []
+    for scenario in sorted({r["scenario"] for r in rows}):
+        srows = [r for r in rows if r["scenario"] == scenario]
+        x, xlabel, scale, others = sweep_axis(srows)
+
+        def xvalue(r):
+            return r["density"] if x == "density" else r["axes"].get(x)
+
+        def line_key(r):
+            key = (PREDICTOR_ORDER.get(r["predictor"], 9), r["predictor"])
+            if x != "density":
+                key += (r["density"],)
+            return key + tuple(str(r["axes"].get(k, "-")) for k in others)
+
+        def line_label(r):
+            parts = [r["predictor"]]
+            if x != "density":
+                parts.append("%g veh/km/lane" % r["density"])
+            parts += ["%s=%s" % (k, r["axes"].get(k, "-")) for k in others]
+            return ", ".join(parts)
+
+        categories = None
+        if scale is None:
+            categories = sorted({str(xvalue(r)) for r in srows})
+        lines = {}
+        for r in srows:
+            lines.setdefault(line_key(r), []).append(r)
+        for name, field, ylabel in SWEEPS:
+            # The lines with points (a figure may have none: no coordination ended).
+            drawn = []
+            for key in sorted(lines):
+                pts = [r for r in lines[key] if r[field] is not None]
+                if pts:
+                    drawn.append((line_label(lines[key][0]), pts))
+            fig, ax, lax, columns = figure(plt, [label for label, _ in drawn])
+            for i, (label, pts) in enumerate(drawn):
+                if categories is None:
+                    pts.sort(key=lambda r: float(xvalue(r)))
+                    xs = [float(xvalue(r)) * scale for r in pts]
+                else:
+                    pts.sort(key=lambda r: categories.index(str(xvalue(r))))
+                    xs = [categories.index(str(xvalue(r))) for r in pts]
+                errorbars(ax, xs, [(r[field], r[field + "_ci"]) for r in pts], label,
+                          MARKERS[i % len(MARKERS)])
+            if categories is not None:
+                ax.set_xticks(range(len(categories)))
+                ax.set_xticklabels(categories)
+                ax.set_xlim(-0.5, len(categories) - 0.5)
+            ax.set_xlabel(xlabel)
+            ax.set_ylabel(ylabel)
+            ax.set_ylim(bottom=0)
+            if field == "percent_successful":
+                ax.set_ylim(0, 100)
+            ax.set_title(scenario)
+            plots.append(finish(fig, ax, lax, columns, out_dir, "%s-%s" % (name, scenario)))
+            plt.close(fig)
+    return plots
+
+
+def plot_offsets(groups, rows, out_dir):
+    """Per scenario and density, the distribution of intended minus actual lane-change time of
+    the successful coordinations, one line per predictor (and variant)."""
+    plt = pyplot()
+    by_cid = {r["group"]: r for r in rows}
+    plots = []
+    cells = sorted({(r["scenario"], r["density"]) for r in rows})
+    for scenario, density in cells:
+        lines = [(by_cid[c], g["offsets"]) for c, g in groups.items()
+                 if by_cid[c]["scenario"] == scenario and by_cid[c]["density"] == density]
+        lines.sort(key=lambda rc: (PREDICTOR_ORDER.get(rc[0]["predictor"], 9),
+                                   rc[0]["predictor"], rc[0]["variant"]))
+        lines = [(r, offs) for r, offs in lines if offs]
+        labels = ["%s%s, %d lane changes" % (r["predictor"], " (%s)" % r["variant"]
+                                             if r["variant"] else "", len(offs))
+                  for r, offs in lines]
+        fig, ax, lax, columns = figure(plt, labels)
+        values = [v for _, offs in lines for v in offs]
+        if values:
+            lo = math.floor(min(values) * 10 - 0.5) / 10 - 0.05
+            hi = math.ceil(max(values) * 10 + 0.5) / 10 + 0.05
+            # Offsets are multiples of the 0.1 s traffic step: one bin per step.
+            bins = [lo + 0.1 * k for k in range(int(round((hi - lo) / 0.1)) + 1)]
+        for (r, offs), label in zip(lines, labels):
+            ax.hist(offs, bins=bins, density=True, histtype="step", linewidth=1.0, label=label)
+        # Log scale: intent's single peak and the baseline's long tails on one axis.
+        if values:
+            ax.set_yscale("log")
+        ax.set_title("%s, %g veh/km/lane" % (scenario, density))
+        ax.set_xlabel("intended - actual lane-change time [s]")
+        ax.set_ylabel("probability density [1/s]")
+        plots.append(finish(fig, ax, lax, columns, out_dir,
+                            "lane-change-offset-%s-d%g" % (scenario, density)))
+        plt.close(fig)
+    return plots
+
+
+def plot_channel(channel, out_dir):
+    """Packet delivery ratio by distance, the channel busy ratio distribution and, where the
+    database has its rows, the Intent age at use: one figure each over every configuration
+    and radio that has the metric, with 95 % intervals across runs."""
+    plt = pyplot()
+    plots = []
+    with_pdr = [c for c in channel if pdr_by_bin(c)]
+    if with_pdr:
+        labels, common = compact_labels([channel_parts(c) for c in with_pdr])
+        fig, ax, lax, columns = figure(plt, labels)
+        for i, (c, label) in enumerate(zip(with_pdr, labels)):
+            pts = pdr_by_bin(c)
+            errorbars(ax, [(lo + hi) / 2 for lo, hi, _, _ in pts], [p[2:] for p in pts],
+                      label, MARKERS[i % len(MARKERS)], markersize=2.0)
+        ax.set_title(", ".join(common))
+        ax.set_xlabel("sender-receiver distance at send time [m]")
+        ax.set_ylabel("packet delivery ratio [-]")
+        ax.set_ylim(0, 1.02)
+        ax.set_xlim(left=0)
+        plots.append(finish(fig, ax, lax, columns, out_dir, "channel-pdr"))
+        plt.close(fig)
+    # (metric, file, x label, scale of the bin edges, y label, y per bin)
+    for metric, name, xlabel, xscale, ylabel, density in [
+            ("cbr_hist", "channel-cbr", "channel busy ratio [%]", 100.0,
+             "vehicles per bin [%]", False),
+            ("intent_age_hist", "intent-age", "Intent age at use [s]", 1.0,
+             "probability density [1/s]", True)]:
+        have = [(c, hist_shares(c["hists"].get(metric, []))) for c in channel]
+        have = [(c, h) for c, h in have if h]
+        if not have:
+            continue
+        labels, common = compact_labels([channel_parts(c) for c, _ in have])
+        labels = ["%s, %d runs" % (t, len(c["hists"][metric][0][2]))
+                  for t, (c, _) in zip(labels, have)]
+        fig, ax, lax, columns = figure(plt, labels)
+        ax.set_title(", ".join(common))
+        top = 0.0
+        for i, ((c, h), label) in enumerate(zip(have, labels)):
+            # Shares per bin in %, or a probability density (share / bin width); a gap
+            # between two bins is a bin without samples.
+            steps = []
+            for lo, hi, share, ci in h:
+                if steps and lo > steps[-1][1] + 1e-12:
+                    steps.append((steps[-1][1], lo, 0.0, None))
+                k = 1.0 / (hi - lo) if density else 100.0
+                steps.append((lo, hi, share * k, None if ci is None else ci * k))
+            edges = [lo * xscale for lo, _, _, _ in steps] + [steps[-1][1] * xscale]
+            heights = [y for _, _, y, _ in steps]
+            line, = ax.plot(edges, heights + heights[-1:], drawstyle="steps-post", label=label,
+                            linewidth=1.0)
+            ax.errorbar([(lo + hi) / 2 * xscale for lo, hi, _, _ in steps], heights,
+                        yerr=[float("nan") if e is None else e for _, _, _, e in steps],
+                        fmt="none", ecolor=line.get_color(), elinewidth=0.7, capthick=0.7)
+            top = max([top] + [hi * xscale for lo, hi, y, _ in steps if y > 0])
+            width = (steps[-1][1] - steps[-1][0]) * xscale
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel(ylabel)
+        # Up to one bin beyond the last bin with samples.
+        ax.set_xlim(0, top + width if top > 0 else None)
+        ax.set_ylim(bottom=0)
+        plots.append(finish(fig, ax, lax, columns, out_dir, name))
+        plt.close(fig)
+    return plots
+
+
+def make_plots(groups, rows, channel, out_dir):
+    """Every figure of the report (a list of Plot: name, files written, the figure)."""
+    import matplotlib
+    with matplotlib.rc_context(STYLE):
+        return (plot_sweeps(rows, out_dir) + plot_offsets(groups, rows, out_dir)
+                + plot_channel(channel, out_dir))
 
 
 def report(db, out_dir, plots=True):
     """Writes the tables (and plots); returns (rows, markdown text, files written)."""
+    require_libraries()
     con = outcomes.connect(db)
     try:
         groups = load_groups(con)
@@ -481,40 +801,68 @@ def report(db, out_dir, plots=True):
     finally:
         con.close()
     text = markdown(rows, ignored)
-    if channel:
+    if any(c["bins"] for c in channel):
         text += "\n" + channel_markdown(channel)
     os.makedirs(out_dir, exist_ok=True)
     files = [os.path.join(out_dir, "study-table.md"), os.path.join(out_dir, "study-table.csv")]
     with open(files[0], "w") as f:
         f.write(text)
     write_csv(rows, files[1])
-    if channel:
+    if any(c["bins"] for c in channel):
         files.append(os.path.join(out_dir, "channel-pdr.csv"))
         write_channel_csv(channel, files[-1])
+    for metric, name in (("cbr_hist", "channel-cbr.csv"), ("intent_age_hist", "intent-age.csv")):
+        if any(metric in c["hists"] for c in channel):
+            files.append(os.path.join(out_dir, name))
+            write_hist_csv(channel, metric, files[-1])
     if plots:
-        files += plot(groups, rows, out_dir)
-        if channel:
-            files += plot_channel(channel, out_dir)
+        for p in make_plots(groups, rows, channel, out_dir):
+            files += p.files
     return rows, text, files
+
+
+def missing_packages(plots=True):
+    """The Debian packages this interpreter lacks for the report (matplotlib for plots)."""
+    missing = []
+    for module, package in (("numpy", "python3-numpy"), ("scipy", "python3-scipy"),
+                            ("matplotlib", "python3-matplotlib")):
+        if module == "matplotlib" and not plots:
+            continue
+        try:
+            __import__(module)
+        except ImportError:
+            missing.append(package)
+    return missing
+
+
+def debian_python():
+    """Debian's /usr/bin/python3 if this is another interpreter (pyenv, a virtual
+    environment) and it exists, else None."""
+    debian = "/usr/bin/python3"
+    if os.path.realpath(sys.executable) != os.path.realpath(debian) and os.path.exists(debian):
+        return debian
+    return None
 
 
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     p.add_argument("db", help="outcome database (e.g. a campaign's merged outcomes.db)")
     p.add_argument("--out", help="output directory (default: beside the database, report/)")
-    p.add_argument("--no-plots", action="store_true", help="tables only (no matplotlib needed)")
+    p.add_argument("--no-plots", action="store_true", help="tables and CSV only (no matplotlib needed)")
     args = p.parse_args(argv)
     out_dir = args.out or os.path.join(os.path.dirname(os.path.abspath(args.db)), "report")
-    if not args.no_plots and not have_matplotlib():
-        # Debian's python3-matplotlib belongs to /usr/bin/python3; another python3 first in
-        # PATH (pyenv, a venv) does not see it.
-        debian = "/usr/bin/python3"
-        if (os.path.realpath(sys.executable) != os.path.realpath(debian)
-                and os.path.exists(debian) and not os.environ.get("INTENT_SHARING_REPORT_REEXEC")):
+    missing = missing_packages(not args.no_plots)
+    if missing:
+        # Debian's packages belong to /usr/bin/python3; another python3 first in PATH (pyenv,
+        # a virtual environment) does not see them.
+        debian = debian_python()
+        if debian and not os.environ.get("INTENT_SHARING_REPORT_REEXEC"):
             os.environ["INTENT_SHARING_REPORT_REEXEC"] = "1"
             os.execv(debian, [debian, os.path.abspath(__file__)] + (argv or sys.argv[1:]))
-        print("report: the plots need matplotlib: apt-get install python3-matplotlib "
-              "(or --no-plots)", file=sys.stderr)
+        print("report: needs %s: apt-get install %s (utils/bootstrap.sh installs them)%s"
+              % (", ".join(missing), " ".join(missing),
+                 "" if missing != ["python3-matplotlib"] else "; --no-plots writes the tables "
+                 "without matplotlib"), file=sys.stderr)
         return 1
     try:
         _, text, files = report(args.db, out_dir, not args.no_plots)

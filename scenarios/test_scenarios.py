@@ -42,17 +42,20 @@ PRAGMA user_version = 1;
 RADIO = ("radio", "propagation", "shadowing_db", "shadowing_distance_m")
 
 
-def make_db(path, runs, radio_columns=True):
+def make_db(path, runs, radio_columns=True, penetration_column=False):
     """runs: list of dicts with run_id, config, scenario, density, predictor, run, vh, status,
     success (list of intended - actual offsets), negotiation, execution (counts), and
     optionally radio, propagation, shadowing_db, shadowing_distance_m (NULL if absent; without
-    radio_columns the runs table has no such columns, as before schema 3)."""
+    radio_columns the runs table has no such columns, as before schema 3) and penetration
+    (the column only with penetration_column; absent before it was added)."""
     con = sqlite3.connect(path)
     schema = SCHEMA
     if not radio_columns:
         schema = schema.replace(", radio TEXT, propagation TEXT,\n    shadowing_db REAL, "
                                 "shadowing_distance_m REAL", "")
         assert "radio" not in schema
+    if penetration_column:
+        schema += "ALTER TABLE runs ADD COLUMN penetration REAL;\n"
     con.executescript(schema)
     with con:
         for r in runs:
@@ -70,6 +73,9 @@ def make_db(path, runs, radio_columns=True):
                 con.execute("UPDATE runs SET radio = ?, propagation = ?, shadowing_db = ?, "
                             "shadowing_distance_m = ? WHERE run_id = ?",
                             tuple(r.get(c) for c in RADIO) + (r["run_id"],))
+            if penetration_column:
+                con.execute("UPDATE runs SET penetration = ? WHERE run_id = ?",
+                            (r.get("penetration", 1.0), r["run_id"]))
             k = 0
             for off in r["success"]:
                 con.execute("INSERT INTO coordinations VALUES (?, ?, 'success', 'lane-changed', "
@@ -152,14 +158,15 @@ class ReportNumbers(unittest.TestCase):
     def test_confidence_intervals(self):
         a = self.by["A"]
         # R = 4, residuals 0, +10, -10: s^2 = 100, SE = sqrt(100 / 3) / (40 / 3) = 0.4330,
-        # t(0.975, 2) = 4.303.
-        self.assertAlmostEqual(a["successful_per_veh_h_ci"], 4.303 * 0.43301270, places=4)
+        # t(0.975, 2) = 4.30265.
+        self.assertAlmostEqual(a["successful_per_veh_h_ci"], 4.30265 * 0.43301270, places=4)
         b = self.by["B"]
-        # Equal vehicle-hours: the t interval of the per-run rates 4.4 and 4.6.
+        # Equal vehicle-hours: the t interval of the per-run rates 4.4 and 4.6 (t(0.975, 1) =
+        # 12.7062).
         self.assertAlmostEqual(b["successful_per_veh_h"], 4.5)
-        self.assertAlmostEqual(b["successful_per_veh_h_ci"], 12.706 * 0.1, places=6)
+        self.assertAlmostEqual(b["successful_per_veh_h_ci"], 12.7062 * 0.1, places=4)
         self.assertAlmostEqual(b["unsuccessful_per_veh_h"], 0.7)
-        self.assertAlmostEqual(b["unsuccessful_per_veh_h_ci"], 12.706 * 0.1, places=6)
+        self.assertAlmostEqual(b["unsuccessful_per_veh_h_ci"], 12.7062 * 0.1, places=4)
         self.assertIsNone(self.by["C"]["successful_per_veh_h_ci"], "one run: no interval")
 
     def test_offsets_and_published(self):
@@ -181,9 +188,52 @@ class ReportNumbers(unittest.TestCase):
         self.assertEqual(rows["C"]["successful_per_veh_h_ci"], "")
 
     def test_t_quantiles(self):
-        self.assertAlmostEqual(report.t975(4), 2.776)
+        # Student's t table (two-sided 95 %), to its three decimals.
+        for df, t in ((1, 12.706), (2, 4.303), (4, 2.776), (10, 2.228), (30, 2.042),
+                      (120, 1.980)):
+            self.assertAlmostEqual(report.t975(df), t, places=3)
         self.assertTrue(2.021 > report.t975(50) > 2.000)
         self.assertAlmostEqual(report.t975(10 ** 9), 1.960, places=3)
+        with self.assertRaises(ValueError):
+            report.t975(0)
+
+
+class Statistics(unittest.TestCase):
+    """The pooled ratio estimator and the percentiles, by hand on tiny samples."""
+
+    def test_pooled_ratio_by_hand(self):
+        # y = 3, 5, 4 over x = 1, 2, 1: R = 12 / 4 = 3; residuals y - R x = 0, -1, +1, their
+        # squares add up to 2; SE = sqrt(2 / (3 * 2)) / (4 / 3) = 0.57735 * 0.75 = 0.43301;
+        # t(0.975, 2) = 4.30265 (table): half-width 1.86313.
+        r, ci = report.pooled_ratio([3, 5, 4], [1, 2, 1])
+        self.assertEqual(r, 3.0)
+        self.assertAlmostEqual(ci, 4.30265 * 0.4330127, places=4)
+        self.assertAlmostEqual(ci, 1.86313, places=4)
+        # Not the mean of the per-run ratios (3, 2.5, 4: 3.1667).
+        self.assertEqual(report.pooled_ratio([2, 6], [1, 3])[0], 2.0)
+        # Equal x: the t interval of the per-run ratios 1 and 3 (mean 2, s = sqrt(2),
+        # SE = 1, t(0.975, 1) = 12.706).
+        r, ci = report.pooled_ratio([1, 3], [1, 1])
+        self.assertEqual(r, 2.0)
+        self.assertAlmostEqual(ci, 12.706, places=3)
+        self.assertEqual(report.pooled_ratio([5], [2]), (2.5, None), "one run: no interval")
+        self.assertEqual(report.pooled_ratio([0, 0], [0, 0]), (None, None))
+        self.assertEqual(report.pooled_ratio([], []), (None, None))
+
+    def test_percentile_nearest_rank(self):
+        # The value of rank max(1, ceil(q n)), as channel_metrics' percentiles: of 1, 2, 3, 4
+        # the median is 2 (rank 2), not 2.5 (interpolated) nor 3 (rank round(q (n - 1)) + 1).
+        values = [4.0, 1.0, 3.0, 2.0]
+        self.assertEqual(report.percentile(values, 0.5), 2.0)
+        self.assertEqual(report.percentile(values, 0.25), 1.0)   # rank 1
+        self.assertEqual(report.percentile(values, 0.26), 2.0)   # rank ceil(1.04) = 2
+        self.assertEqual(report.percentile(values, 0.9), 4.0)    # rank ceil(3.6) = 4
+        self.assertEqual(report.percentile(values, 0.0), 1.0)
+        self.assertEqual(report.percentile(values, 1.0), 4.0)
+        # 10 values 1..10: p10 rank 1, p90 rank 9.
+        ten = list(range(10, 0, -1))
+        self.assertEqual((report.percentile(ten, 0.1), report.percentile(ten, 0.9)), (1.0, 9.0))
+        self.assertIsNone(report.percentile([], 0.5))
 
 
 class ReportInProgress(unittest.TestCase):
@@ -323,23 +373,45 @@ class ReportVariants(unittest.TestCase):
             rows, _, _ = report.report(db, tmp, plots=False)
             self.assertEqual(sorted(r["variant"] for r in rows), ["radio=highway", "radio=stock"])
 
-    @unittest.skipUnless(report.have_matplotlib() or os.path.exists("/usr/bin/python3"),
-                         "no python3 with matplotlib")
+    def test_penetration_kept_apart(self):
+        """Runs that differ in the runs column penetration are separate groups, named by it,
+        even under one configuration identifier; a database without the column names the
+        recorded option."""
+        base = dict(scenario="no-obstacle", density=15.0, predictor="intent-v2x", run=1,
+                    vh=1.0, status="complete", success=[0.0], negotiation=0, execution=0)
+        with tempfile.TemporaryDirectory() as tmp:
+            db = os.path.join(tmp, "o.db")
+            make_db(db, [dict(base, run_id="p", config="P", penetration=0.5),
+                         dict(base, run_id="q", config="P", penetration=1.0),
+                         dict(base, run_id="q2", config="P", run=2, penetration=1.0)],
+                    penetration_column=True)
+            rows, text, _ = report.report(db, tmp, plots=False)
+            self.assertEqual(sorted((r["variant"], r["runs"]) for r in rows),
+                             [("penetration=0.5", 1), ("penetration=1", 2)])
+            self.assertIn("| penetration=0.5 |", text)
+        with tempfile.TemporaryDirectory() as tmp:
+            db = os.path.join(tmp, "o.db")
+            make_db(db, [dict(base, run_id="p", config="P", options={"penetration": "0.25"}),
+                         dict(base, run_id="q", config="Q", options={"penetration": "1"})],
+                    radio_columns=False)
+            rows, _, _ = report.report(db, tmp, plots=False)
+            self.assertEqual(sorted(r["variant"] for r in rows),
+                             ["penetration=0.25", "penetration=1"])
+
     def test_plots_written(self):
+        """As a user runs it (the script finds Debian's packages itself)."""
         with tempfile.TemporaryDirectory() as tmp:
             db = os.path.join(tmp, "o.db")
             make_db(db, study_runs())
-            # As a user runs it (the script finds Debian's matplotlib itself).
             proc = subprocess.run([sys.executable, os.path.join(HERE, "report.py"), db, "--out",
                                    tmp], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                                   universal_newlines=True)
-            if "need matplotlib" in proc.stderr:
-                self.skipTest("python3-matplotlib not installed")
             self.assertEqual(proc.returncode, 0, proc.stderr)
             self.assertIn("| 15 | baseline |", proc.stdout)
-            for scenario in ("no-obstacle", "obstacle"):
+            for name in ("lane-change-offset-no-obstacle-d15", "lane-change-offset-obstacle-d25",
+                         "successful-percent-obstacle", "successful-per-veh-h-no-obstacle"):
                 for ext in ("png", "pdf"):
-                    path = os.path.join(tmp, "lane-change-offset-%s.%s" % (scenario, ext))
+                    path = os.path.join(tmp, "%s.%s" % (name, ext))
                     self.assertGreater(os.path.getsize(path), 1000, path)
 
 
