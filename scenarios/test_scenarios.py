@@ -497,6 +497,243 @@ class ReportChannel(unittest.TestCase):
         self.assertEqual(outcomes.summary(out)["channel_metrics"], 13 + 9 + 5)
 
 
+def add_hist(path, run_id, radio, metric, bins):
+    """Adds histogram rows of channel_metrics: bins [(lower, upper, count)]."""
+    con = sqlite3.connect(path)
+    with con:
+        total = sum(b[2] for b in bins)
+        for lo, hi, n in bins:
+            con.execute("INSERT INTO channel_metrics VALUES (?, ?, ?, ?, ?, ?, ?)",
+                        (run_id, radio, metric, lo, hi, n, n / total if total else None))
+    con.close()
+
+
+def sweep_runs():
+    """A penetration sweep: no-obstacle, densities 15 and 25, baseline and intent-v2x,
+    penetration 0, 0.5 and 1, two runs each of 10 vehicle-hours. Penetration 0 has no
+    coordination; else run 1 has 6 + P (P = 10 x penetration, + 2 for intent-v2x)
+    successful and 4 unsuccessful, run 2 one successful less."""
+    runs = []
+    for density in (15.0, 25.0):
+        for predictor in ("baseline", "intent-v2x"):
+            for pen in (0.0, 0.5, 1.0):
+                for k in (1, 2):
+                    ok = 0 if pen == 0 else 6 + int(10 * pen) + (2 if predictor != "baseline"
+                                                                else 0) - (k - 1)
+                    runs.append(dict(
+                        run_id="%s-%g-%g-%d" % (predictor, density, pen, k),
+                        config="%s-%g-%g" % (predictor, density, pen), scenario="no-obstacle",
+                        density=density, predictor=predictor, run=k, vh=10.0,
+                        status="complete", success=[0.1 * (i % 3) for i in range(ok)],
+                        negotiation=0, execution=0 if pen == 0 else 4, penetration=pen,
+                        options={"penetration": "%g" % pen, "channel": "wave"}))
+    return runs
+
+
+def legend_series(ax):
+    """{label: (xs, ys, half-widths or None)} of the labelled series of an axes: error-bar
+    lines, plain lines, histograms."""
+    out = {}
+    handles, labels = ax.get_legend_handles_labels()
+    for h, label in zip(handles, labels):
+        if hasattr(h, "lines"):  # ErrorbarContainer: (data line, caps, bar collections)
+            line, _, bars = h.lines
+            ci = None
+            if bars:
+                ci = [(seg[1][1] - seg[0][1]) / 2 for seg in bars[0].get_segments()]
+            out[label] = (list(line.get_xdata()), list(line.get_ydata()), ci)
+        elif hasattr(h, "get_xdata"):
+            out[label] = (list(h.get_xdata()), list(h.get_ydata()), None)
+        else:  # a histogram's polygon
+            xy = h.get_xy()
+            out[label] = (list(xy[:, 0]), list(xy[:, 1]), None)
+    return out
+
+
+class ReportPlots(unittest.TestCase):
+    """The figures' content from a hand-made penetration sweep with channel metrics: series,
+    points, intervals, axis labels and legends, one column wide, PNG and PDF."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.db = os.path.join(cls.tmp.name, "o.db")
+        make_db(cls.db, sweep_runs(), penetration_column=True)
+        for r in sweep_runs():
+            if r["predictor"] != "intent-v2x":
+                continue
+            pen, k = r["penetration"], r["run"]
+            # Nothing sent at penetration 0: no potential reception.
+            if k == 1:
+                bins = {0.0: (10, 9, 1), 25.0: (8, 4, 4)}
+            else:
+                bins = {0.0: (30, 21, 2), 25.0: (0, 0, 0)}
+            add_channel(cls.db, r["run_id"], "highway",
+                        bins if pen > 0 else {0.0: (0, 0, 0), 25.0: (0, 0, 0)})
+            # Busy ratio per 0.05: run 1 (8 vehicles) 6 / 2 / 0 / 0, run 2 (4) 1 / 3 / 0 / 0.
+            add_hist(cls.db, r["run_id"], "highway", "cbr_hist",
+                     [(0.0, 0.05, 6 if k == 1 else 1), (0.05, 0.1, 2 if k == 1 else 3),
+                      (0.1, 0.15, 0), (0.15, 0.2, 0)])
+            # Intent ages at use (unequal bins), at 25 veh/km/lane with Intents only.
+            if r["density"] == 25.0 and pen > 0:
+                add_hist(cls.db, r["run_id"], "highway", "intent_age_hist",
+                         [(0.0, 0.1, 6 if k == 1 else 2), (0.1, 0.2, 3 if k == 1 else 1),
+                          (0.2, 0.5, 1)])
+        con = outcomes.connect(cls.db)
+        try:
+            groups = report.load_groups(con)
+            cls.rows = report.summarize(groups)
+            channel = report.load_channel(con, groups, cls.rows)
+        finally:
+            con.close()
+        cls.out = os.path.join(cls.tmp.name, "r")
+        os.makedirs(cls.out)
+        cls.plots = {p.name: p for p in report.make_plots(groups, cls.rows, channel, cls.out)}
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def axes(self, name):
+        fig = self.plots[name].figure
+        self.assertAlmostEqual(fig.get_size_inches()[0], 3.5, msg="one paper column wide")
+        return fig.axes[0]
+
+    def legend(self, name):
+        legend = self.plots[name].figure.axes[1].get_legend()
+        self.assertIsNotNone(legend, name + ": no legend")
+        return [t.get_text() for t in legend.get_texts()]
+
+    def test_files_png_and_pdf(self):
+        self.assertEqual(sorted(self.plots), sorted([
+            "successful-percent-no-obstacle", "successful-per-veh-h-no-obstacle",
+            "lane-change-offset-no-obstacle-d15", "lane-change-offset-no-obstacle-d25",
+            "channel-pdr", "channel-cbr", "intent-age"]))
+        for p in self.plots.values():
+            self.assertEqual([os.path.basename(f) for f in p.files],
+                             [p.name + ".png", p.name + ".pdf"])
+            with open(p.files[0], "rb") as f:
+                self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n", p.files[0])
+            with open(p.files[1], "rb") as f:
+                self.assertEqual(f.read(5), b"%PDF-", p.files[1])
+        _, _, files = report.report(self.db, self.out)
+        for p in self.plots.values():
+            for f in p.files:
+                self.assertIn(f, files)
+        self.assertIn(os.path.join(self.out, "intent-age.csv"), files)
+
+    def test_sweep_against_penetration(self):
+        by = {(r["predictor"], r["density"], r["axes"]["penetration"]): r for r in self.rows}
+        lines = ["baseline, 15 veh/km/lane", "baseline, 25 veh/km/lane",
+                 "intent-v2x, 15 veh/km/lane", "intent-v2x, 25 veh/km/lane"]
+        ax = self.axes("successful-percent-no-obstacle")
+        self.assertEqual(ax.get_xlabel(), "penetration (equipped vehicles) [%]")
+        self.assertEqual(ax.get_ylabel(), "successful coordinations [%]")
+        self.assertEqual(self.legend("successful-percent-no-obstacle"), lines)
+        got = legend_series(ax)
+        self.assertEqual(sorted(got), lines)
+        for label, (xs, ys, ci) in got.items():
+            # Penetration 0: no coordination ended, no percentage.
+            self.assertEqual(xs, [50.0, 100.0], label)
+        xs, ys, ci = got["intent-v2x, 25 veh/km/lane"]
+        # Penetration 1: 18 + 17 successful of 18 + 17 + 8 = 81.4 %.
+        self.assertAlmostEqual(ys[1], 100 * 35 / 43)
+        self.assertAlmostEqual(ci[1], by[("intent-v2x", 25.0, "1")]["percent_successful_ci"])
+        ax = self.axes("successful-per-veh-h-no-obstacle")
+        self.assertIn("[1/(veh h)]", ax.get_ylabel())
+        got = legend_series(ax)
+        self.assertEqual(sorted(got), lines)
+        xs, ys, ci = got["baseline, 15 veh/km/lane"]
+        self.assertEqual(xs, [0.0, 50.0, 100.0])
+        # 0; 11 + 10 over 20 veh h; 16 + 15 over 20.
+        for y, want in zip(ys, [0.0, 21 / 20, 31 / 20]):
+            self.assertAlmostEqual(y, want)
+        # Runs of 16 and 15 over 10 veh h each: the t interval of 1.6 and 1.5.
+        self.assertAlmostEqual(ci[2], 12.7062 * 0.05, places=4)
+
+    def test_offsets_per_density(self):
+        ax = self.axes("lane-change-offset-no-obstacle-d25")
+        self.assertEqual(ax.get_xlabel(), "intended - actual lane-change time [s]")
+        self.assertEqual(ax.get_ylabel(), "probability density [1/s]")
+        labels = sorted(legend_series(ax))
+        self.assertEqual(labels, ["baseline (penetration=0.5), 21 lane changes",
+                                  "baseline (penetration=1), 31 lane changes",
+                                  "intent-v2x (penetration=0.5), 25 lane changes",
+                                  "intent-v2x (penetration=1), 35 lane changes"])
+
+    def test_pdr_by_distance(self):
+        ax = self.axes("channel-pdr")
+        self.assertEqual(ax.get_xlabel(), "sender-receiver distance at send time [m]")
+        self.assertEqual(ax.get_ylabel(), "packet delivery ratio [-]")
+        # Penetration 0 sent nothing: no line; the parts common to all lines in the title.
+        self.assertEqual(ax.get_title(), "no-obstacle, intent-v2x, highway")
+        got = legend_series(ax)
+        self.assertEqual(sorted(got), ["15 veh/km/lane, penetration=0.5",
+                                       "15 veh/km/lane, penetration=1",
+                                       "25 veh/km/lane, penetration=0.5",
+                                       "25 veh/km/lane, penetration=1"])
+        xs, ys, ci = got["15 veh/km/lane, penetration=1"]
+        self.assertEqual(xs, [12.5, 37.5])
+        # 0-25 m: 9/10 and 21/30, pooled 30/40; residuals +1.5 and -1.5: SE = sqrt(4.5 / 2)
+        # / 20 = 0.075, half-width 12.7062 x 0.075. 25-50 m: 4/8 (one run with receptions).
+        self.assertAlmostEqual(ys[0], 0.75)
+        self.assertAlmostEqual(ci[0], 12.7062 * 0.075, places=4)
+        self.assertAlmostEqual(ys[1], 0.5)
+
+    def test_busy_ratio_distribution(self):
+        ax = self.axes("channel-cbr")
+        self.assertEqual(ax.get_xlabel(), "channel busy ratio [%]")
+        self.assertEqual(ax.get_ylabel(), "vehicles per bin [%]")
+        got = legend_series(ax)
+        self.assertEqual(len(got), 6, "every intent-v2x configuration, penetration 0 too")
+        xs, ys, _ = got["15 veh/km/lane, penetration=1, 2 runs"]
+        # Steps over the 4 bins (5 edges, the last height repeated): (6 + 1) / 12 in the
+        # first, (2 + 3) / 12 in the second.
+        self.assertEqual(xs, [0.0, 5.0, 10.0, 15.0, 20.0])
+        for y, want in zip(ys, [700 / 12, 500 / 12, 0.0, 0.0, 0.0]):
+            self.assertAlmostEqual(y, want)
+        # Its interval in the first bin: R = 7/12, residuals 6 - 8 R = +4/3 and 1 - 4 R = -4/3,
+        # SE = sqrt((32/9) / 2) / 6 = 2/9, half-width 12.7062 x 2/9 (x 100 %).
+        bars = ax.containers
+        self.assertEqual(len(bars), 6)
+        first = bars[list(got).index("15 veh/km/lane, penetration=1, 2 runs")].lines[2][0]
+        seg = first.get_segments()[0]
+        self.assertAlmostEqual((seg[1][1] - seg[0][1]) / 2, 100 * 12.7062 * 2 / 9, places=2)
+
+    def test_intent_age(self):
+        ax = self.axes("intent-age")
+        self.assertEqual(ax.get_xlabel(), "Intent age at use [s]")
+        self.assertEqual(ax.get_ylabel(), "probability density [1/s]")
+        self.assertEqual(ax.get_title(), "no-obstacle, 25 veh/km/lane, intent-v2x, highway")
+        got = legend_series(ax)
+        self.assertEqual(sorted(got), ["penetration=0.5, 2 runs", "penetration=1, 2 runs"])
+        xs, ys, _ = got["penetration=1, 2 runs"]
+        # Ages 6 / 3 / 1 and 2 / 1 / 1 in 0-0.1, 0.1-0.2, 0.2-0.5 s: shares 8/14, 4/14, 2/14
+        # over widths 0.1, 0.1, 0.3 s.
+        self.assertEqual(xs, [0.0, 0.1, 0.2, 0.5])
+        for y, want in zip(ys, [8 / 14 / 0.1, 4 / 14 / 0.1, 2 / 14 / 0.3, 2 / 14 / 0.3]):
+            self.assertAlmostEqual(y, want)
+
+    def test_without_intent_age_rows(self):
+        """No intent_age_hist rows: no Intent age figure, the others as before; no
+        channel_metrics at all: no channel figure."""
+        with tempfile.TemporaryDirectory() as tmp:
+            db = os.path.join(tmp, "o.db")
+            make_db(db, sweep_runs()[:4])
+            add_channel(db, sweep_runs()[2]["run_id"], "highway", {0.0: (10, 9, 1)})
+            _, _, files = report.report(db, tmp)
+            names = sorted(os.path.basename(f) for f in files)
+            self.assertIn("channel-pdr.png", names)
+            self.assertFalse([n for n in names if n.startswith("intent-age")], names)
+            self.assertFalse([n for n in names if n.startswith("channel-cbr")], names)
+        with tempfile.TemporaryDirectory() as tmp:
+            db = os.path.join(tmp, "o.db")
+            make_db(db, sweep_runs()[:4])
+            _, _, files = report.report(db, tmp)
+            self.assertFalse([f for f in files if "channel" in f or "intent-age" in f], files)
+            self.assertIn(os.path.join(tmp, "successful-percent-no-obstacle.pdf"), files)
+
+
 class Merge(unittest.TestCase):
     def test_merge_replaces_and_keeps_complete(self):
         runs = study_runs()
