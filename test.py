@@ -5,7 +5,8 @@
 over this module's test suites only (--suite=intent-sharing-*: the tree also builds a few of
 ns-3's own suites, which are not run) and the example runs listed in test/examples-to-run.py,
 then the Python tests of the campaign and report scripts (scenarios/test_*.py) unless a suite
-or an example is selected.
+or an example is selected (in /usr/bin/python3 when the python3 running this script, a pyenv or
+a virtual environment, lacks Debian's numpy, scipy and matplotlib).
 
 Any option is passed to ns-3's test.py (for example --suite=intent-sharing-road, -v,
 --fullness=EXTENSIVE). Exits non-zero on any failure and ends with "N passed, M failed".
@@ -57,8 +58,27 @@ class _Result(unittest.TextTestResult):
         self._line("SKIP", test)
 
 
-def python_tests():
-    """Runs scenarios/test_*.py; returns (passed, failed, skipped)."""
+# The report's libraries, Debian's python3-numpy, python3-scipy and python3-matplotlib (set up
+# by utils/bootstrap.sh), belong to /usr/bin/python3; another python3 first in PATH (pyenv, a
+# virtual environment) does not see them.
+LIBRARIES = "import numpy, scipy, matplotlib"
+DEBIAN_PYTHON = "/usr/bin/python3"
+ONLY_PYTHON_TESTS = "INTENT_SHARING_PYTHON_TESTS_ONLY"
+
+
+def scenarios_python():
+    """The interpreter for the Python tests: this one if it has the report's libraries, else
+    Debian's if that has them, else this one (the tests then say what is missing)."""
+    for python in (sys.executable, DEBIAN_PYTHON):
+        if os.path.exists(python) and subprocess.call(
+                [python, "-c", LIBRARIES], stdout=subprocess.DEVNULL,
+                stderr=subprocess.DEVNULL) == 0:
+            return python
+    return sys.executable
+
+
+def run_python_tests():
+    """Runs scenarios/test_*.py in this interpreter; returns (passed, failed, skipped)."""
     here = os.path.join(os.path.dirname(os.path.abspath(__file__)), "scenarios")
     suite = unittest.defaultTestLoader.discover(here, pattern="test_*.py", top_level_dir=here)
     runner = unittest.TextTestRunner(stream=sys.stdout, resultclass=_Result, verbosity=0)
@@ -68,7 +88,34 @@ def python_tests():
     return result.testsRun - failed - skipped, failed, skipped
 
 
+def python_tests():
+    """Runs scenarios/test_*.py (in Debian's python3 where this one lacks the libraries);
+    returns (passed, failed, skipped)."""
+    python = scenarios_python()
+    if os.path.realpath(python) == os.path.realpath(sys.executable):
+        return run_python_tests()
+    print("intent-sharing: the Python tests run in %s (it has numpy, scipy and matplotlib)"
+          % python, flush=True)
+    proc = subprocess.Popen([python, os.path.abspath(__file__)], stdout=subprocess.PIPE,
+                            universal_newlines=True,
+                            env=dict(os.environ, **{ONLY_PYTHON_TESTS: "1"}))
+    counts = None
+    for line in proc.stdout:
+        if line.startswith(ONLY_PYTHON_TESTS + ": "):
+            counts = tuple(int(x) for x in line.split(":", 1)[1].split())
+        else:
+            sys.stdout.write(line)
+            sys.stdout.flush()
+    if proc.wait() != 0 or counts is None:
+        return 0, 1, 0  # the runner itself failed: count it
+    return counts
+
+
 def main():
+    if os.environ.get(ONLY_PYTHON_TESTS) == "1":
+        # python_tests() of another interpreter asks for the Python tests alone.
+        print("%s: %d %d %d" % ((ONLY_PYTHON_TESTS,) + run_python_tests()))
+        return 0
     profile, argv = managed_tree.pop_profile(sys.argv[1:])
     if argv[:1] in (["-h"], ["--help"]):
         print(__doc__)

@@ -26,8 +26,10 @@ need=""
 for c in slurmctld slurmd sbatch munged; do
     command -v "$c" >/dev/null || need="slurm-wlm munge"
 done
-# The report's plots; Debian's matplotlib belongs to /usr/bin/python3.
-/usr/bin/python3 -c "import matplotlib" 2>/dev/null || need="$need python3-matplotlib"
+# The report's statistics and plots (utils/bootstrap.sh installs them too); Debian's packages
+# belong to /usr/bin/python3.
+/usr/bin/python3 -c "import numpy, scipy, matplotlib" 2>/dev/null ||
+    need="$need python3-numpy python3-scipy python3-matplotlib"
 if [ -n "$need" ]; then
     log "installing:$need"
     apt-get update -qq
@@ -146,8 +148,9 @@ EOF
 [ "$runs" = 8 ] || die "the merged database holds $runs complete runs, not 8"
 python3 "$ROOT/scenarios/report.py" "$merged" --out "$WORK/report" >/dev/null ||
     die "the report failed"
-for f in study-table.md study-table.csv lane-change-offset-no-obstacle.png \
-    lane-change-offset-obstacle.pdf; do
+for f in study-table.md study-table.csv lane-change-offset-no-obstacle-d15.png \
+    lane-change-offset-obstacle-d15.pdf successful-percent-no-obstacle.png \
+    successful-per-veh-h-obstacle.pdf; do
     [ -s "$WORK/report/$f" ] || die "the report wrote no $f"
 done
 log "SLURM campaign: 8 runs complete and merged, report written"
