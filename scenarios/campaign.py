@@ -17,8 +17,13 @@ on DIR reuse it (a different grid needs another directory, or --new-grid):
   --runs 1 2 3 4 5 (RngRun values; or --seeds N for 1..N)
   --set NAME=VALUE        an option for every run: duration=600, length=3000,
                           ns3::CoordinationController::Horizon=6s, ...
-  --axis NAME=V1,V2,...   one more axis: dPred=400,500,600, channel=ideal,wave,
+  --axis NAME=V1,V2,...   one more axis (any option of the program or attribute):
+                          penetration=0,0.25,0.5,0.75,1, dataRate=6,12,18,
+                          intentPolicy=tracking,periodic, intentRate=2,5,10,
+                          dPred=400,500,600, channel=ideal,wave,
                           ns3::HighwayTraffic::CarTimeGap=1.0,1.5, ...
+  --dry-run               print every run of the grid and its command line; nothing is
+                          built, run or written
 
 A rerun skips complete runs and redoes failed, interrupted and missing ones. Runs call the built
 program directly (build/ns-3.37-<profile>/...; the campaign builds it first unless --no-build,
@@ -464,7 +469,14 @@ def cmd_run(args):
         campaign.grid.update(given)
     if any(r < 0 for r in campaign.grid["runs"]):
         raise CampaignError("RngRun values must be >= 0")
-    expand(campaign.grid)  # validates the grid before anything is written
+    runs = expand(campaign.grid)  # validates the grid before anything is written
+    if args.dry_run:
+        program = args.binary or campaign.binary or PROGRAM
+        for name, a in runs:
+            print("%s: %s" % (name, " ".join(shlex.quote(x) for x in [program] + a)))
+        print("campaign: %d runs (dry run: nothing built, run or written)" % len(runs),
+              file=sys.stderr)
+        return 0
     guard = lock(campaign)
     try:
         # An explicit program is kept for resuming; else the profile's build (built first).
@@ -581,6 +593,8 @@ def main(argv=None):
     r.add_argument("--axis", action="append", dest="axes", metavar="NAME=V1,V2",
                    help="one more axis of the grid")
     r.add_argument("--new-grid", action="store_true", help="replace the directory's grid")
+    r.add_argument("--dry-run", action="store_true",
+                   help="print the runs and their command lines, write nothing")
     r.add_argument("--jobs", "-j", type=int, default=os.cpu_count(),
                    help="parallel runs (default: all %d cores)" % os.cpu_count())
     r.add_argument("--profile", choices=["optimized", "default"],

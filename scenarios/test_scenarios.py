@@ -808,6 +808,48 @@ class LocalCampaign(unittest.TestCase):
         with self.assertRaises(campaign.CampaignError):
             campaign.expand(dict(grid, set=["dPred=500"]))
 
+    def test_study_axes(self):
+        """The axes of a mixed-fleet study are axes like any other: every combination once,
+        each option passed to the program as given."""
+        axes = ["penetration=0,0.25,0.5,0.75,1", "dataRate=6,12,18",
+                "intentPolicy=tracking,periodic", "intentRate=2,10"]
+        grid = dict(campaign.DEFAULT_GRID, scenarios=["no-obstacle"], densities=["15", "25"],
+                    predictors=["baseline", "intent-v2x"], runs=[1, 2], axes=axes)
+        runs = campaign.expand(grid)
+        self.assertEqual(len(runs), 2 * 2 * 5 * 3 * 2 * 2 * 2)
+        self.assertEqual(len({n for n, _ in runs}), len(runs))
+        combos = set()
+        for _, args in runs:
+            opts = dict(a[2:].split("=", 1) for a in args)
+            combos.add(tuple(opts[k] for k in ("density", "predictor", "penetration",
+                                                "dataRate", "intentPolicy", "intentRate",
+                                                "RngRun")))
+        self.assertEqual(len(combos), len(runs))
+        self.assertEqual({c[2] for c in combos}, {"0", "0.25", "0.5", "0.75", "1"})
+        self.assertEqual({c[4] for c in combos}, {"tracking", "periodic"})
+        name, args = runs[0]
+        self.assertTrue(name.startswith("no-obstacle_d15_baseline_penetration-0_dataRate-6_"
+                                        "intentPolicy-tracking_intentRate-2_r1_"), name)
+        self.assertEqual(args[3:7], ["--penetration=0", "--dataRate=6",
+                                     "--intentPolicy=tracking", "--intentRate=2"])
+        with tempfile.TemporaryDirectory() as tmp:
+            d = os.path.join(tmp, "c")
+            out, err = io.StringIO(), io.StringIO()
+            with redirect_stdout(out), redirect_stderr(err):
+                rc = campaign.main(["run", d, "--dry-run", "--scenarios", "no-obstacle",
+                                    "--densities", "15", "25", "--predictors", "baseline",
+                                    "intent-v2x", "--runs", "1", "2"]
+                                   + [x for a in axes for x in ("--axis", a)])
+            self.assertEqual(rc, 0)
+            lines = out.getvalue().splitlines()
+            self.assertEqual(len(lines), len(runs))
+            self.assertIn("highway-intent --scenario=no-obstacle --density=25 "
+                          "--predictor=intent-v2x --penetration=0.75 --dataRate=18 "
+                          "--intentPolicy=periodic --intentRate=10 --RngRun=2 --db=outcomes.db",
+                          out.getvalue())
+            self.assertIn("%d runs (dry run" % len(runs), err.getvalue())
+            self.assertFalse(os.path.exists(d), "a dry run writes nothing")
+
     def test_resume_status_merge(self):
         with tempfile.TemporaryDirectory() as tmp:
             marker = os.path.join(tmp, "fail-run-2")
