@@ -4,28 +4,43 @@
 
   scenarios/report.py DB [--out DIR] [--no-plots]
 
+Needs Debian's python3-numpy and python3-scipy, and python3-matplotlib for the plots
+(utils/bootstrap.sh installs them; from another python3 the script runs itself again with
+/usr/bin/python3, which has them).
+
 Only complete runs count. Runs are grouped by configuration (runs.config_id: every parameter
-but RngSeed and RngRun, and the radio columns runs.radio, propagation, shadowing_db and
-shadowing_distance_m), i.e. the seeds of one configuration are pooled; a label (variant) names
-what tells groups apart, the radio columns included. For each group:
-successful and unsuccessful coordinations per vehicle-hour (pooled: all coordinations over all
-vehicle-hours) and their percentages of all coordinations that ended (pooled from the counts,
-not averaged percentages; coordinations still in progress at the end of a run, outcome
-in_progress, are shown by their count and left out of every rate and percentage), each with a 95 % confidence interval across seeds (ratio estimator: for a pooled
-ratio R = sum(y) / sum(x) over n runs, SE = sqrt(sum((y_i - R x_i)^2) / (n (n - 1))) / mean(x),
-half-width t(0.975, n - 1) SE; none with a single run); the split of the unsuccessful ones into
-negotiation and execution failures; percentiles of intended minus actual lane-change time.
+but RngSeed and RngRun, and the columns runs.radio, propagation, shadowing_db,
+shadowing_distance_m and penetration, where the database has them), i.e. the seeds of one
+configuration are pooled; a label (variant) names what tells groups apart, those columns
+included. For each group: successful and unsuccessful coordinations per vehicle-hour (pooled:
+all coordinations over all vehicle-hours) and their percentages of all coordinations that
+ended (pooled from the counts, not averaged percentages; coordinations still in progress at
+the end of a run, outcome in_progress, are shown by their count and left out of every rate
+and percentage), each with a 95 % confidence interval across seeds (ratio estimator: for a
+pooled ratio R = sum(y) / sum(x) over n runs, SE = sqrt(sum((y_i - R x_i)^2) / (n (n - 1))) /
+mean(x), half-width t(0.975, n - 1) SE with scipy's Student t; none with a single run); the
+split of the unsuccessful ones into negotiation and execution failures; the 10th, 50th and
+90th percentiles of intended minus actual lane-change time (numpy's "inverted_cdf": the value
+of rank ceil(q n), as the database's percentiles). The study's published no-obstacle figures
+(Tables I and II; the manual quotes them) stand beside ours.
 
-Writes DIR/study-table.md (also printed), DIR/study-table.csv and, per scenario,
-DIR/lane-change-offset-<scenario>.png and .pdf (distribution of intended minus actual
-lane-change time of successful coordinations, per predictor and density; needs Debian's
-python3-matplotlib). The study's published no-obstacle figures (Tables I and II; the manual quotes them) stand
-beside ours.
+Writes DIR/study-table.md (also printed) and DIR/study-table.csv; where the database has
+channel metrics (table channel_metrics), also the packet delivery ratio by distance per
+configuration and radio, pooled over its runs (received over potential receptions): printed
+in 100 m steps, DIR/channel-pdr.csv in the recorded 25 m bins with the loss causes and the
+interval; DIR/channel-cbr.csv and DIR/intent-age.csv: the busy ratio and Intent age
+histograms (rows cbr_hist, intent_age_hist), pooled shares per bin with their intervals.
 
-Where the database has channel metrics (table channel_metrics, runs over 802.11p), also the
-packet delivery ratio by distance per configuration and radio, pooled over its runs (received
-over potential receptions): printed in 100 m steps, DIR/channel-pdr.csv in the recorded 25 m
-bins with the loss causes, and DIR/channel-pdr.png and .pdf.
+Plots, PNG and PDF, one figure per file, 3.5 in wide (a paper column), 95 % intervals as
+error bars:
+  successful-percent-<scenario>, successful-per-veh-h-<scenario>  against the swept axis
+      (the parameter beyond scenario, density and predictor with the most values, e.g.
+      penetration, dataRate, dPred; else density), one line per predictor and density
+  lane-change-offset-<scenario>-d<density>  distribution of intended minus actual lane-change
+      time of the successful coordinations, per predictor
+  channel-pdr        packet delivery ratio by distance
+  channel-cbr        channel busy ratio distribution (share of vehicles per bin)
+  intent-age         Intent age at use (probability density), where the rows exist
 """
 
 import argparse
