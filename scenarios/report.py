@@ -673,10 +673,17 @@ def plot_sweeps(rows, out_dir):
                     pts.sort(key=lambda r: float(xvalue(r)))
                     xs = [float(xvalue(r)) * scale for r in pts]
                 else:
+                    # Categories: points only, the lines side by side around each category.
+                    shift = 0.1 * (i - (len(drawn) - 1) / 2.0) if len(drawn) > 1 else 0.0
                     pts.sort(key=lambda r: categories.index(str(xvalue(r))))
-                    xs = [categories.index(str(xvalue(r))) for r in pts]
+                    xs = [categories.index(str(xvalue(r))) + shift for r in pts]
                 errorbars(ax, xs, [(r[field], r[field + "_ci"]) for r in pts], label,
-                          MARKERS[i % len(MARKERS)])
+                          MARKERS[i % len(MARKERS)],
+                          linestyle="-" if categories is None else "none")
+            xs_all = {float(xvalue(r)) * scale for _, pts in drawn for r in pts} \
+                if categories is None else set()
+            if len(xs_all) == 1:
+                ax.set_xticks(sorted(xs_all))  # one value: its tick alone
             if categories is not None:
                 ax.set_xticks(range(len(categories)))
                 ax.set_xticklabels(categories)
