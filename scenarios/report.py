@@ -116,6 +116,9 @@ def percentile(values, q):
                                method="inverted_cdf"))
 
 
+# The order of the predictors in tables and legends.
+PREDICTOR_ORDER = {"baseline": 0, "baseline-ca": 1, "intent": 2, "intent-v2x": 3}
+
 # The radio of a run as columns of `runs` (schema 3 on; NULL on the ideal channel), with the
 # program option each one is recorded as in the parameters.
 RADIO_COLUMNS = [("radio", "radio"), ("propagation", "propagation"),
@@ -186,7 +189,8 @@ def varying(groups):
             for k, v in entries.items():
                 if section == "global" and k in ("RngRun", "RngSeed"):
                     continue
-                if section == "options" and k in ["db", "quiet", "pcap", "channelMetrics"] + run_options:
+                if section == "options" and k in ["db", "quiet", "pcap",
+                                                  "channelMetrics"] + run_options:
                     continue
                 values[k if section == "options" else "%s::%s" % (section, k)] = v
         # The radio (and penetration) from its columns: absent (not "-") where the run has
@@ -270,9 +274,8 @@ def summarize(groups):
             row["published_unsuccessful_per_veh_h"] = pub[1]
             row["published_percent_successful"] = pub[2]
         rows.append(row)
-    order = {"baseline": 0, "baseline-ca": 1, "intent": 2, "intent-v2x": 3}
     rows.sort(key=lambda r: (r["scenario"] != "no-obstacle", r["scenario"], r["density"],
-                             order.get(r["predictor"], 9), r["predictor"], r["variant"]))
+                             PREDICTOR_ORDER.get(r["predictor"], 9), r["predictor"], r["variant"]))
     return rows
 
 
@@ -391,8 +394,8 @@ def load_channel(con, groups, rows):
                 return [found.get(metric, {}).get(edges, {}).get(x, 0) for x in among]
 
             edges = sorted(set(found.get("potential", {})) | set(found.get("pdr", {})))
-            pdr_runs = [(lo, hi, per_run("pdr", (lo, hi), runs), per_run("potential", (lo, hi), runs))
-                        for lo, hi in edges]
+            pdr_runs = [(lo, hi, per_run("pdr", (lo, hi), runs),
+                         per_run("potential", (lo, hi), runs)) for lo, hi in edges]
             bins = [(lo, hi, sum(per_run("potential", (lo, hi), runs)),
                      {c: sum(per_run("pdr" if c == "received" else c, (lo, hi), runs))
                       for c in CHANNEL_CAUSES})
@@ -407,7 +410,8 @@ def load_channel(con, groups, rows):
             r = by_cid[cid]
             out.append({"scenario": r["scenario"], "density": r["density"],
                         "predictor": r["predictor"], "variant": r["variant"],
-                        "axes": r["axes"], "radio": radio, "runs": len(runs), "bins": bins, "pdr_runs": pdr_runs, "hists": hists})
+                        "axes": r["axes"], "radio": radio, "runs": len(runs), "bins": bins,
+                        "pdr_runs": pdr_runs, "hists": hists})
     out.sort(key=lambda c: (c["scenario"], c["density"], c["predictor"], c["variant"],
                             c["radio"]))
     return out
@@ -493,8 +497,8 @@ def write_hist_csv(channel, metric, path):
                     "upper", "count", "share", "share_ci"])
         for c in channel:
             bins = c["hists"].get(metric, [])
-            for (lo, hi, counts), (_, _, share, ci) in zip(bins, hist_shares(bins) or
-                                                           [(0, 0, None, None)] * len(bins)):
+            shares = hist_shares(bins) or [(lo, hi, None, None) for lo, hi, _ in bins]
+            for (lo, hi, counts), (_, _, share, ci) in zip(bins, shares):
                 w.writerow([c["scenario"], c["density"], c["predictor"], c["variant"],
                             c["radio"], len(counts), lo, hi, sum(counts),
                             "" if share is None else share, "" if ci is None else ci])
@@ -536,7 +540,6 @@ AXES = {
 SWEEPS = [("successful-percent", "percent_successful", "successful coordinations [%]"),
           ("successful-per-veh-h", "successful_per_veh_h",
            "successful coordinations\nper vehicle-hour [1/(veh h)]")]
-PREDICTOR_ORDER = {"baseline": 0, "baseline-ca": 1, "intent": 2, "intent-v2x": 3}
 
 
 def pyplot():
@@ -545,8 +548,6 @@ def pyplot():
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     return plt
-
-
 
 
 def figure(plt, labels):
@@ -870,7 +871,8 @@ def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     p.add_argument("db", help="outcome database (e.g. a campaign's merged outcomes.db)")
     p.add_argument("--out", help="output directory (default: beside the database, report/)")
-    p.add_argument("--no-plots", action="store_true", help="tables and CSV only (no matplotlib needed)")
+    p.add_argument("--no-plots", action="store_true",
+                   help="tables and CSV only (no matplotlib needed)")
     args = p.parse_args(argv)
     out_dir = args.out or os.path.join(os.path.dirname(os.path.abspath(args.db)), "report")
     missing = missing_packages(not args.no_plots)
