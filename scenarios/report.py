@@ -681,10 +681,14 @@ def plot_sweeps(rows, out_dir):
                 errorbars(ax, xs, [(r[field], r[field + "_ci"]) for r in pts], label,
                           MARKERS[i % len(MARKERS)],
                           linestyle="-" if categories is None else "none")
-            xs_all = {float(xvalue(r)) * scale for _, pts in drawn for r in pts} \
-                if categories is None else set()
+            # The whole swept range, also where a value has no point (no coordination ended).
+            xs_all = sorted({float(xvalue(r)) * scale for r in srows}) \
+                if categories is None else []
             if len(xs_all) == 1:
-                ax.set_xticks(sorted(xs_all))  # one value: its tick alone
+                ax.set_xticks(xs_all)  # one value: its tick alone
+            elif xs_all:
+                margin = 0.05 * (xs_all[-1] - xs_all[0])
+                ax.set_xlim(xs_all[0] - margin, xs_all[-1] + margin)
             if categories is not None:
                 ax.set_xticks(range(len(categories)))
                 ax.set_xticklabels(categories)

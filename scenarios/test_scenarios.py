@@ -633,8 +633,9 @@ class ReportPlots(unittest.TestCase):
         got = legend_series(ax)
         self.assertEqual(sorted(got), lines)
         for label, (xs, ys, ci) in got.items():
-            # Penetration 0: no coordination ended, no percentage.
+            # Penetration 0: no coordination ended, no percentage; the axis shows it still.
             self.assertEqual(xs, [50.0, 100.0], label)
+        self.assertEqual(ax.get_xlim(), (-5.0, 105.0))
         xs, ys, ci = got["intent-v2x, 25 veh/km/lane"]
         # Penetration 1: 18 + 17 successful of 18 + 17 + 8 = 81.4 %.
         self.assertAlmostEqual(ys[1], 100 * 35 / 43)
