@@ -640,7 +640,7 @@ def plot_sweeps(rows, out_dir):
         x, xlabel, scale, others = sweep_axis(srows)
 
         def xvalue(r):
-            return r["density"] if x == "density" else r["axes"].get(x)
+            return r["density"] if x == "density" else r["axes"].get(x, "-")
 
         def line_key(r):
             key = (PREDICTOR_ORDER.get(r["predictor"], 9), r["predictor"])
