@@ -966,11 +966,10 @@ main(int argc, char* argv[])
     }
     ApplicationContainer apps = mscm.Install(coordination, vehicles);
     mscm.AssignStreams(apps, 1000);
-    if (apps.GetN() > 0)
+    // The attributes every vehicle's objects have (also when no vehicle is equipped).
+    for (const Ptr<Object>& object : mscm.CreateTemplates())
     {
-        parameters.AddObject(apps.Get(0));
-        parameters.AddObject(DynamicCast<MscmApplication>(apps.Get(0))->GetTransport());
-        parameters.AddObject(DynamicCast<MscmApplication>(apps.Get(0))->GetPerception());
+        parameters.AddObject(object);
     }
     if (mscm.GetIdealChannel())
     {

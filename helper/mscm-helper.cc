@@ -68,6 +68,23 @@ MscmHelper::SetPenetration(double carShare, double truckShare)
     m_truckShare = truckShare;
 }
 
+std::vector<Ptr<Object>>
+MscmHelper::CreateTemplates() const
+{
+    Ptr<Object> transport;
+    if (m_wave)
+    {
+        transport = m_deviceTransportFactory.Create<NetDeviceMscmTransport>();
+    }
+    else
+    {
+        transport = CreateObject<IdealMscmTransport>();
+    }
+    return {m_appFactory.Create<MscmApplication>(),
+            transport,
+            m_perceptionFactory.Create<VehiclePerception>()};
+}
+
 std::string
 MscmHelper::CheckConfiguration(Time step) const
 {

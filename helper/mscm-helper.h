@@ -145,6 +145,15 @@ class MscmHelper
     }
 
     /**
+     * \brief What every vehicle's objects are configured with, for the record of a run: an
+     * application, a transport (for the channel of SetChannel) and a perception created
+     * exactly as Install creates them, but installed nowhere (so that a run whose fleet has
+     * no equipped vehicle records the same attributes as any other).
+     * \return the application, the transport and the perception
+     */
+    std::vector<Ptr<Object>> CreateTemplates() const;
+
+    /**
      * \brief Checks the applications' attributes against the traffic's time step (their
      * timers run after traffic steps, so a period shorter than the step cannot be kept).
      * \param step the traffic's time step

@@ -355,8 +355,10 @@ def write_csv(rows, path):
 
 
 CHANNEL_CAUSES = ["received", "below_sensitivity", "receiver_busy", "propagation", "collision"]
-# Histograms of channel_metrics (rows per bin [lower, upper), count: samples in the bin).
+# Histograms (rows per bin [lower, upper), count: samples in the bin): of channel_metrics, and
+# of the latency table (phase 'measured'; every channel, the ideal one as radio 'ideal').
 HISTOGRAMS = ["cbr_hist", "intent_age_hist"]
+LATENCY_HISTOGRAMS = ["intent_age_hist"]
 
 
 def load_channel(con, groups, rows):
@@ -366,7 +368,7 @@ def load_channel(con, groups, rows):
     [received per run], [potential per run])]) and hists ({metric: [(lower, upper, [count per
     run])]} over the runs with rows of the metric, for the HISTOGRAMS present)."""
     tables = {r[0] for r in con.execute("SELECT name FROM sqlite_master WHERE type='table'")}
-    if "channel_metrics" not in tables:
+    if "channel_metrics" not in tables and "latency" not in tables:
         return []
     by_cid = {r["group"]: r for r in rows}
     metrics = ["potential", "pdr"] + CHANNEL_CAUSES[1:] + HISTOGRAMS
@@ -374,19 +376,32 @@ def load_channel(con, groups, rows):
     for cid, g in groups.items():
         ids = [r["run_id"] for r in g["runs"]]
         marks = ",".join("?" * len(ids))
-        radios = [x[0] for x in con.execute(
-            "SELECT DISTINCT radio FROM channel_metrics WHERE run_id IN (%s) ORDER BY radio"
-            % marks, ids)]
+        # (run_id, radio, metric, lower, upper, count) of both tables; the latency table's
+        # open last bin (upper NULL) is drawn one bin wide.
+        cells = []
+        if "channel_metrics" in tables:
+            cells += con.execute(
+                "SELECT run_id, radio, metric, lower, upper, count FROM channel_metrics WHERE "
+                "lower IS NOT NULL AND metric IN (%s) AND run_id IN (%s)"
+                % (",".join("'%s'" % m for m in metrics), marks), ids).fetchall()
+        if "latency" in tables:
+            # The run's radio (its channel metrics' radio, where the run has them), or ideal.
+            radio_of_run = {r["run_id"]: radio_of(r).get("radio") or "ideal" for r in g["runs"]}
+            radio_of_run.update({c[0]: c[1] for c in cells})
+            for run_id, metric, lower, upper, count in con.execute(
+                    "SELECT run_id, metric, lower, coalesce(upper, 2 * lower - "
+                    "(SELECT max(b.lower) FROM latency b WHERE b.run_id = l.run_id AND "
+                    "b.phase = l.phase AND b.metric = l.metric AND b.lower < l.lower)), count "
+                    "FROM latency l WHERE phase = 'measured' AND lower IS NOT NULL AND "
+                    "metric IN (%s) AND run_id IN (%s)"
+                    % (",".join("'%s'" % m for m in LATENCY_HISTOGRAMS), marks), ids):
+                cells.append((run_id, radio_of_run[run_id], metric, lower, upper, count))
+        radios = sorted({c[1] for c in cells})
         for radio in radios:
-            runs = [x[0] for x in con.execute(
-                "SELECT DISTINCT run_id FROM channel_metrics WHERE radio = ? AND run_id IN (%s) "
-                "ORDER BY run_id" % marks, [radio] + ids)]
+            runs = sorted({c[0] for c in cells if c[1] == radio})
             # {metric: {(lower, upper): {run_id: count}}}
             found = {}
-            for run_id, metric, lower, upper, count in con.execute(
-                    "SELECT run_id, metric, lower, upper, count FROM channel_metrics WHERE "
-                    "radio = ? AND lower IS NOT NULL AND metric IN (%s) AND run_id IN (%s)"
-                    % (",".join("'%s'" % m for m in metrics), marks), [radio] + ids):
+            for run_id, _, metric, lower, upper, count in (c for c in cells if c[1] == radio):
                 cell = found.setdefault(metric, {}).setdefault((lower, upper), {})
                 cell[run_id] = cell.get(run_id, 0) + count
 
@@ -791,9 +806,13 @@ def plot_channel(channel, out_dir):
             heights = [y for _, _, y, _ in steps]
             line, = ax.plot(edges, heights + heights[-1:], drawstyle="steps-post", label=label,
                             linewidth=1.0)
+            errors = [float("nan") if e is None else e for _, _, _, e in steps]
+            if all(e is None for _, _, _, e in steps):
+                # One run: no interval (matplotlib refuses an all-NaN yerr), bars of length 0.
+                errors = [0.0] * len(steps)
             ax.errorbar([(lo + hi) / 2 * xscale for lo, hi, _, _ in steps], heights,
-                        yerr=[float("nan") if e is None else e for _, _, _, e in steps],
-                        fmt="none", ecolor=line.get_color(), elinewidth=0.7, capthick=0.7)
+                        yerr=errors, fmt="none", ecolor=line.get_color(), elinewidth=0.7,
+                        capthick=0.7)
             top = max([top] + [hi * xscale for lo, hi, y, _ in steps if y > 0])
             width = (steps[-1][1] - steps[-1][0]) * xscale
         ax.set_xlabel(xlabel)

@@ -508,6 +508,21 @@ def add_hist(path, run_id, radio, metric, bins):
     con.close()
 
 
+def add_latency_hist(path, run_id, metric, bins):
+    """Adds histogram rows of the latency table (phase 'measured'): bins [(lower, upper,
+    count)], upper None for an open last bin."""
+    con = sqlite3.connect(path)
+    with con:
+        con.execute("CREATE TABLE IF NOT EXISTS latency (run_id TEXT NOT NULL, phase TEXT NOT "
+                    "NULL, metric TEXT NOT NULL, lower REAL, upper REAL, count INTEGER NOT "
+                    "NULL, value REAL)")
+        total = sum(b[2] for b in bins)
+        for lo, hi, n in bins:
+            con.execute("INSERT INTO latency VALUES (?, 'measured', ?, ?, ?, ?, ?)",
+                        (run_id, metric, lo, hi, n, n / total if total else None))
+    con.close()
+
+
 def sweep_runs():
     """A penetration sweep: no-obstacle, densities 15 and 25, baseline and intent-v2x,
     penetration 0, 0.5 and 1, two runs each of 10 vehicle-hours. Penetration 0 has no
@@ -576,9 +591,9 @@ class ReportPlots(unittest.TestCase):
                       (0.1, 0.15, 0), (0.15, 0.2, 0)])
             # Intent ages at use (unequal bins), at 25 veh/km/lane with Intents only.
             if r["density"] == 25.0 and pen > 0:
-                add_hist(cls.db, r["run_id"], "highway", "intent_age_hist",
-                         [(0.0, 0.1, 6 if k == 1 else 2), (0.1, 0.2, 3 if k == 1 else 1),
-                          (0.2, 0.5, 1)])
+                add_latency_hist(cls.db, r["run_id"], "intent_age_hist",
+                                 [(0.0, 0.1, 6 if k == 1 else 2), (0.1, 0.2, 3 if k == 1 else 1),
+                                  (0.2, 0.5, 1)])
         con = outcomes.connect(cls.db)
         try:
             groups = report.load_groups(con)
@@ -733,6 +748,24 @@ class ReportPlots(unittest.TestCase):
             _, _, files = report.report(db, tmp)
             self.assertFalse([f for f in files if "channel" in f or "intent-age" in f], files)
             self.assertIn(os.path.join(tmp, "successful-percent-no-obstacle.pdf"), files)
+
+    def test_one_run_histogram(self):
+        """A configuration of one run has no interval: the histogram is drawn without one
+        (matplotlib refuses error bars that are all NaN), on the ideal channel too, and the
+        open last bin of the latency table (upper NULL) is drawn one bin wide."""
+        with tempfile.TemporaryDirectory() as tmp:
+            db = os.path.join(tmp, "o.db")
+            run = sweep_runs()[0]
+            make_db(db, [run])
+            add_latency_hist(db, run["run_id"], "intent_age_hist",
+                             [(0.0, 0.1, 3), (0.1, 0.2, 5), (0.2, None, 2)])
+            _, _, files = report.report(db, tmp)
+            self.assertIn(os.path.join(tmp, "intent-age.png"), files)
+            with open(os.path.join(tmp, "intent-age.csv")) as f:
+                rows = list(csv.DictReader(f))
+            self.assertEqual([(r["radio"], r["lower"], r["upper"], r["count"]) for r in rows],
+                             [("ideal", "0.0", "0.1", "3"), ("ideal", "0.1", "0.2", "5"),
+                              ("ideal", "0.2", "0.30000000000000004", "2")])
 
 
 class Merge(unittest.TestCase):
