@@ -975,15 +975,17 @@ main(int argc, char* argv[])
     {
         parameters.AddObject(mscm.GetIdealChannel());
     }
-    if (mscm.GetDevices().GetN() > 0)
+    // The radio as built (the options above and any --ns3:: defaults of its classes); the
+    // link abstraction's numbers come from its reference stack (also with no equipped vehicle).
+    Ptr<WifiNetDevice> device = mscm.GetDevices().GetN() > 0
+                                    ? DynamicCast<WifiNetDevice>(mscm.GetDevices().Get(0))
+                                    : nullptr;
+    if (!device && p.channel == "wave")
     {
-        // The radio as built (the options above and any --ns3:: defaults of its classes); the
-        // link abstraction's numbers come from its reference stack.
-        Ptr<WifiNetDevice> device = DynamicCast<WifiNetDevice>(mscm.GetDevices().Get(0));
-        if (!device)
-        {
-            device = mscm.GetRadio().GetReferenceDevice();
-        }
+        device = mscm.GetRadio().GetReferenceDevice();
+    }
+    if (device)
+    {
         parameters.AddObject(device->GetPhy(),
                              {"TxPowerStart",
                               "TxPowerEnd",
