@@ -203,8 +203,10 @@ def varying(groups):
 
     def varies(k):
         seen = {v.get(k) for v in flat.values()}
-        if k in radio_options:
-            seen.discard(None)  # no radio is told apart by the channel option
+        if k in radio_options or "::" in k:
+            # No radio is told apart by the channel option; an attribute a run did not record
+            # belongs to an object that run does not have (no vehicle equipped, no radio).
+            seen.discard(None)
         return len(seen) > 1
 
     varying_keys = sorted(k for k in keys if varies(k))

@@ -63,6 +63,7 @@ def make_db(path, runs, radio_columns=True, penetration_column=False):
                                   "predictor": r["predictor"]},
                       "global": {"RngRun": str(r["run"])}}
             params["options"].update(r.get("options", {}))
+            params.update(r.get("sections", {}))
             con.execute("INSERT INTO runs (run_id, config_id, scenario, density, predictor, seed, "
                         "run, vehicle_hours, module_version, parameters, started_at, status) "
                         "VALUES (?, ?, ?, ?, ?, 1, ?, ?, '0.1', ?, ?, ?)",
@@ -320,6 +321,34 @@ class ReportVariants(unittest.TestCase):
             rows, text, _ = report.report(db, tmp, plots=False)
             self.assertEqual(sorted(r["variant"] for r in rows), ["dPred=400", "dPred=600"])
             self.assertNotIn("published_percent_successful", rows[0], "not the study's setting")
+
+    def test_attributes_a_run_lacks_are_no_variant(self):
+        """A run with no equipped vehicle records no application attributes: they do not
+        make a variant of it; an attribute whose recorded values differ does."""
+        with tempfile.TemporaryDirectory() as tmp:
+            db = os.path.join(tmp, "o.db")
+            base = dict(scenario="no-obstacle", density=15.0, predictor="intent", run=1, vh=1.0,
+                        status="complete", success=[0.0], negotiation=0, execution=0)
+            app = {"ns3::MscmApplication": {"RequestInterval": "100ms"}}
+            make_db(db, [dict(base, run_id="p", config="P", options={"penetration": "0"}),
+                         dict(base, run_id="q", config="Q", options={"penetration": "1"},
+                              sections=app),
+                         dict(base, run_id="r", config="R", options={"penetration": "1"},
+                              sections={"ns3::MscmApplication": {"RequestInterval": "200ms"}})])
+            rows, _, _ = report.report(db, tmp, plots=False)
+            self.assertEqual(sorted(r["variant"] for r in rows),
+                             ["penetration=0, ns3::MscmApplication::RequestInterval=-",
+                              "penetration=1, ns3::MscmApplication::RequestInterval=100ms",
+                              "penetration=1, ns3::MscmApplication::RequestInterval=200ms"])
+            db = os.path.join(tmp, "o2.db")
+            make_db(db, [dict(base, run_id="s", config="S", options={"penetration": "0"}),
+                         dict(base, run_id="t", config="T", options={"penetration": "0.5"},
+                              sections=app),
+                         dict(base, run_id="u", config="U", options={"penetration": "1"},
+                              sections=app)])
+            rows, _, _ = report.report(db, tmp, plots=False)
+            self.assertEqual(sorted(r["variant"] for r in rows),
+                             ["penetration=0", "penetration=0.5", "penetration=1"])
 
     def test_radio_columns_named_and_kept_apart(self):
         """Runs that differ in radio, propagation or shadowing are separate groups, labelled
