@@ -174,6 +174,10 @@ def load_groups(con):
     return groups
 
 
+# Options whose default is another option's value: {option: the option it follows}.
+FOLLOWS = {"truckPenetration": "penetration"}
+
+
 def varying(groups):
     """The parameters (besides scenario, density, predictor) whose values differ between
     groups, and every group's values: (names, {group: {name: value}}). An attribute that
@@ -216,6 +220,10 @@ def varying(groups):
         pairs = {(v.get(a), v.get(b)) for v in flat.values()}
         return len(pairs) == len({x for x, _ in pairs}) == len({y for _, y in pairs})
 
+    # An option that defaults to another one (--truckPenetration to --penetration) and moves
+    # in step with it is left to it.
+    options = [k for k in options
+               if not (k in FOLLOWS and FOLLOWS[k] in options and same_axis(FOLLOWS[k], k))]
     shown = [k for k in options if k not in ("scenario", "density", "predictor")]
     shown += [k for k in varying_keys if "::" in k and not any(same_axis(o, k) for o in options)]
     return shown, {cid: {k: flat[cid][k] for k in shown if k in flat[cid]} for cid in groups}

@@ -341,10 +341,14 @@ class ReportVariants(unittest.TestCase):
                               "penetration=1, ns3::MscmApplication::RequestInterval=100ms",
                               "penetration=1, ns3::MscmApplication::RequestInterval=200ms"])
             db = os.path.join(tmp, "o2.db")
-            make_db(db, [dict(base, run_id="s", config="S", options={"penetration": "0"}),
-                         dict(base, run_id="t", config="T", options={"penetration": "0.5"},
+            # (--truckPenetration follows --penetration: not a variant of its own)
+            make_db(db, [dict(base, run_id="s", config="S",
+                              options={"penetration": "0", "truckPenetration": "0"}),
+                         dict(base, run_id="t", config="T",
+                              options={"penetration": "0.5", "truckPenetration": "0.5"},
                               sections=app),
-                         dict(base, run_id="u", config="U", options={"penetration": "1"},
+                         dict(base, run_id="u", config="U",
+                              options={"penetration": "1", "truckPenetration": "1"},
                               sections=app)])
             rows, _, _ = report.report(db, tmp, plots=False)
             self.assertEqual(sorted(r["variant"] for r in rows),
