@@ -17,7 +17,7 @@ import sys
 
 # Tables that hold rows of a run, keyed by run_id ("runs" last when deleting, first when copying).
 RUN_TABLES = ["runs", "coordinations", "messages", "message_ignored", "intent_delivery", "lanes",
-              "vehicles", "fleet",
+              "latency", "vehicles", "fleet",
               "channel_metrics"]
 STATUSES = ("running", "complete", "failed")
 

@@ -295,6 +295,34 @@ class MeasuredMessages(unittest.TestCase):
         finally:
             con.close()
 
+    def test_merge_knows_every_table(self):
+        """Every table of the program's database that holds rows of a run (a run_id column)
+        is one the merge copies (outcomes.RUN_TABLES), and a merge keeps all its rows."""
+        with tempfile.TemporaryDirectory() as tmp:
+            self.run_program(tmp, 1, 2)
+            db = os.path.join(tmp, "w1.db")
+            con = sqlite3.connect(db)
+            try:
+                tables = [r[0] for r in con.execute(
+                    "SELECT name FROM sqlite_master WHERE type = 'table'")]
+                keyed = sorted(t for t in tables if "run_id" in
+                               [c[1] for c in con.execute("PRAGMA table_info(%s)" % t)])
+                counts = {t: con.execute("SELECT count(*) FROM %s" % t).fetchone()[0]
+                          for t in keyed}
+            finally:
+                con.close()
+            self.assertEqual(sorted(set(keyed) - set(outcomes.RUN_TABLES)), [],
+                             "tables the merge would drop")
+            out = os.path.join(tmp, "merged.db")
+            outcomes.merge(out, [db])
+            con = sqlite3.connect(out)
+            try:
+                for t in keyed:
+                    self.assertEqual(con.execute("SELECT count(*) FROM %s" % t).fetchone()[0],
+                                     counts[t], t)
+            finally:
+                con.close()
+
     def test_phases_add_up(self):
         with tempfile.TemporaryDirectory() as tmp:
             split = self.run_program(tmp, 2, 3)
