@@ -2,6 +2,7 @@
 build_lib_example(
   NAME highway-intent
   SOURCE_FILES highway-intent.cc
+               highway-intent-parameters.cc
   LIBRARIES_TO_LINK ${libintent-sharing}
                     ${libcore}
 )
