@@ -203,18 +203,18 @@ class ChannelMetricsBusyTestCase : public TestCase
         NS_TEST_ASSERT_MSG_EQ_TOL(m->GetBusyRatioPercentile(0.5), 0.1, 1e-12, "p50");
         NS_TEST_ASSERT_MSG_EQ_TOL(m->GetBusyRatioPercentile(0.95), 1.0, 1e-12, "p95");
         const std::vector<uint64_t> h = m->GetBusyRatioHistogram();
-        NS_TEST_ASSERT_MSG_EQ(h.size(), 20, "20 bins of 0.05");
-        NS_TEST_ASSERT_MSG_EQ(h[0], 1, "0 in [0, 0.05)");
-        NS_TEST_ASSERT_MSG_EQ(h[2], 1, "0.1 in [0.1, 0.15)");
-        NS_TEST_ASSERT_MSG_EQ(h[6], 1, "0.3 in [0.3, 0.35)");
-        NS_TEST_ASSERT_MSG_EQ(h[19], 1, "1 in the last bin");
+        NS_TEST_ASSERT_MSG_EQ(h.size(), 100, "100 bins of 0.01");
+        NS_TEST_ASSERT_MSG_EQ(h[0], 1, "0 in [0, 0.01)");
+        NS_TEST_ASSERT_MSG_EQ(h[10], 1, "0.1 in [0.1, 0.11)");
+        NS_TEST_ASSERT_MSG_EQ(h[30], 1, "0.3 in [0.3, 0.31)");
+        NS_TEST_ASSERT_MSG_EQ(h[99], 1, "1 in the last bin");
 
         // A mixed fleet: node 1 has no radio, the others are the stations.
         m->SetStations({0, 2, 3});
         NS_TEST_ASSERT_MSG_EQ_TOL(m->GetBusyRatioMean(), 1.1 / 3, 1e-12, "mean of stations");
         NS_TEST_ASSERT_MSG_EQ_TOL(m->GetBusyRatioPercentile(0.5), 0.1, 1e-12, "p50 of stations");
         const std::vector<uint64_t> hs = m->GetBusyRatioHistogram();
-        NS_TEST_ASSERT_MSG_EQ(hs[6], 0, "node 1 left out");
+        NS_TEST_ASSERT_MSG_EQ(hs[30], 0, "node 1 left out");
         uint64_t cbrRows = 0;
         for (const OutcomeDatabase::ChannelMetric& r : m->GetRows())
         {

@@ -86,7 +86,7 @@ ChannelMetrics::GetTypeId()
                           MakeStringChecker())
             .AddAttribute("CbrBins",
                           "Bins of the busy ratio histogram over [0, 1]",
-                          UintegerValue(20),
+                          UintegerValue(100),
                           MakeUintegerAccessor(&ChannelMetrics::m_cbrBins),
                           MakeUintegerChecker<uint32_t>(1, 10000))
             .AddAttribute("HistogramResolution",
