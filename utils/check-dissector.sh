@@ -46,6 +46,9 @@ fi
 command -v python3 >/dev/null || die "python3 missing"
 command -v tshark >/dev/null || die "tshark still missing after the installation"
 log "$(tshark --version 2>/dev/null | head -1)"
+loaded=$(tshark -G protocols -X "lua_script:$LUA" 2>&1) || die "tshark -G protocols failed: $loaded"
+grep -q "^MSCM (SAE J3186.*	mscm$" <<<"$loaded" ||
+    die "the dissector does not load: $(grep -i lua <<<"$loaded" | head -3)"
 
 WORK=$(mktemp -d /tmp/intent-sharing-dissector.XXXXXX)
 cleanup() {
@@ -139,16 +142,20 @@ def tshark(pcap, fields, extra=()):
     cmd = ["tshark", "-X", "lua_script:" + lua, "-r", pcap, "-T", "fields",
            "-E", "separator=\t", "-E", "occurrence=a", "-E", "aggregator=,"]
     cmd += list(extra)
-    for f in fields:
+    # A Lua error in the dissector is an expert info of its own ("Lua Error: ...").
+    for f in list(fields) + ["_ws.expert.message"]:
         cmd += ["-e", f]
     p = subprocess.run(cmd, capture_output=True, text=True)
     if p.returncode != 0:
         die(f"tshark failed ({p.returncode}): {p.stderr.strip()}")
-    for text in (p.stdout, p.stderr):
-        if "Lua Error" in text or "Dissector bug" in text or "[Malformed Packet" in text:
-            die("tshark reports a dissector error: " + text.strip().splitlines()[0][:300])
-    rows = [line.split("\t") for line in p.stdout.splitlines()]
-    return [dict(zip(fields, r)) for r in rows]
+    if "Lua" in p.stderr or "Dissector bug" in p.stderr:
+        die("tshark reports a dissector error: " + p.stderr.strip()[:300])
+    rows = [dict(zip(list(fields) + ["_ws.expert.message"], line.split("\t")))
+            for line in p.stdout.splitlines()]
+    for i, r in enumerate(rows):
+        if "Lua Error" in r.get("_ws.expert.message", ""):
+            die(f"{pcap}, frame {i + 1}: {r['_ws.expert.message'][:300]}")
+    return rows
 
 
 def ints(s):
