@@ -44,6 +44,8 @@ if ! command -v tshark >/dev/null; then
     DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends tshark >/dev/null
 fi
 command -v python3 >/dev/null || die "python3 missing"
+CXX=${CXX:-c++}
+command -v "$CXX" >/dev/null || die "no C++ compiler ($CXX) for the codec's own verdicts"
 command -v tshark >/dev/null || die "tshark still missing after the installation"
 log "$(tshark --version 2>/dev/null | head -1)"
 loaded=$(tshark -G protocols -X "lua_script:$LUA" 2>&1) || die "tshark -G protocols failed: $loaded"
@@ -60,6 +62,12 @@ cleanup() {
 }
 trap cleanup EXIT
 mkdir -p "$WORK/cap"
+
+# The codec's own verdict on a byte string (MscmCodec::Deserialize), to compare with the
+# dissector's on every crafted frame: plain C++, built in a second.
+"$CXX" -std=c++17 -O1 -o "$WORK/mscm-verdict" "$ROOT/utils/wireshark/mscm-verdict.cc" \
+    "$ROOT/model/messages/mscm-codec.cc" "$ROOT/model/messages/mscm-message.cc" ||
+    die "could not build utils/wireshark/mscm-verdict.cc"
 
 # A short wave run: 150 vehicles on 1 km, 2 s warm-up + 5 s (about 1800 frames sent).
 log "running $(basename "$BIN") (wave, 1 km, 7 s) with --pcap"
@@ -158,6 +166,17 @@ def tshark(pcap, fields, extra=()):
     return rows
 
 
+def codec_verdicts(payloads):
+    p = subprocess.run([f"{work}/mscm-verdict"], input="".join(b.hex() + "\n" for b in payloads),
+                       capture_output=True, text=True)
+    if p.returncode != 0:
+        die(f"mscm-verdict failed: {p.stderr.strip()}")
+    out = p.stdout.split()
+    if len(out) != len(payloads):
+        die(f"mscm-verdict gave {len(out)} verdicts for {len(payloads)} inputs")
+    return out
+
+
 def ints(s):
     return [int(x) for x in s.split(",")] if s else []
 
@@ -219,6 +238,8 @@ for path in files:
 if len(set(own_mac.values())) != len(own_mac):
     die("two vehicles' pcaps transmit from the same MAC")
 write_pcap(f"{work}/tx.pcap", tx_records)
+if set(codec_verdicts(payloads)) != {"ok"}:
+    die("the codec rejects frames the run transmitted")
 print(f"[check-dissector] {len(files)} pcaps: {len(tx_records)} MSCM frames transmitted, "
       f"{sum(rx_mscm.values())} received", file=sys.stderr)
 
@@ -228,7 +249,8 @@ F = ["frame.number", "frame.time_epoch", "wlan.ta", "mscm.version", "mscm.type",
      "mscm.destination", "mscm.maneuver.id", "mscm.maneuver.executant",
      "mscm.maneuver.affected", "mscm.response.accepted", "mscm.trajectory.count",
      "mscm.point.dt.raw", "mscm.point.ds.raw", "mscm.point.lane", "mscm.point.speed.raw",
-     "_ws.expert"]
+     "_ws.expert", "mscm.timestamp", "mscm.position", "mscm.speed", "mscm.vehicle_length",
+     "mscm.point.time", "mscm.point.position", "mscm.point.speed"]
 rows = tshark(f"{work}/tx.pcap", F)
 if len(rows) != len(tx_records):
     die(f"tshark printed {len(rows)} rows for {len(tx_records)} frames")
@@ -262,9 +284,21 @@ for r, node, payload in zip(rows, origin, payloads):
         fail(f"{where}: vehicle length {r['mscm.vehicle_length.cm']} cm")
     if int(r["mscm.speed.raw"]) * 0.02 > 60:
         fail(f"{where}: speed {int(r['mscm.speed.raw']) * 0.02:.2f} m/s")
+    si = [(r["mscm.timestamp"], int(r["mscm.timestamp.ms"]) * 0.001),
+          (r["mscm.position"], int(r["mscm.position.cm"]) * 0.01),
+          (r["mscm.speed"], int(r["mscm.speed.raw"]) * 0.02),
+          (r["mscm.vehicle_length"], int(r["mscm.vehicle_length.cm"]) * 0.01)]
+    if any(abs(float(v) - want) > 1e-6 for v, want in si):
+        fail(f"{where}: SI values {[v for v, _ in si]}, expected {[w for _, w in si]}")
     if name == "intent":
         dt, ds = ints(r["mscm.point.dt.raw"]), ints(r["mscm.point.ds.raw"])
         lanes, speeds = ints(r["mscm.point.lane"]), ints(r["mscm.point.speed.raw"])
+        ts_ms, pos_cm = int(r["mscm.timestamp.ms"]), int(r["mscm.position.cm"])
+        si = list(zip(r["mscm.point.time"].split(","), [(ts_ms + 10 * d) * 0.001 for d in dt]))
+        si += zip(r["mscm.point.position"].split(","), [(pos_cm + d) * 0.01 for d in ds])
+        si += zip(r["mscm.point.speed"].split(","), [v * 0.02 for v in speeds])
+        if any(abs(float(v) - want) > 1e-6 for v, want in si):
+            fail(f"{where}: trajectory SI values {si}")
         if int(r["mscm.trajectory.count"]) != points or len(dt) != points:
             fail(f"{where}: {r['mscm.trajectory.count']} points ({len(dt)} decoded), "
                  f"the codec wrote {points}")
@@ -358,24 +392,69 @@ cases += [
     ("destination count 5 > payload", put(request, 24, ">B", 5), "truncated"),
     ("request cut inside the maneuver", request[:40], "truncated"),
 ]
+samples = list({p[1]: p for p in reversed(payloads)}.values())  # one of each type sent
+def optional_offsets(b):
+    """Offsets of the reasonCode and maneuverExecutionStatus bytes (None if absent)."""
+    p, off = struct.unpack_from(">H", b, 2)[0], 24
+    if p & 0x0001:
+        off += 1 + 4 * b[off]
+    if p & 0x0002:
+        off += 21 + (2 if p & 0x0004 else 0) + (2 if p & 0x0008 else 0)
+    reason = off if p & 0x0040 else None
+    off += 1 if p & 0x0040 else 0
+    return reason, (off if p & 0x0080 else None)
+
+
+for b in samples:
+    reason, status = optional_offsets(b)
+    if reason is not None:
+        cases.append((f"{TYPES[b[1]]} with reasonCode 8", put(b, reason, ">B", 8), "bad-field"))
+    if status is not None:
+        cases.append((f"{TYPES[b[1]]} with status 4", put(b, status, ">B", 4), "bad-field"))
+if not any(optional_offsets(b)[0] is not None for b in samples):
+    fail("no transmitted message carries a reasonCode: the check needs one")
+# A point before the timestamp and behind the position: dt -5 (-50 ms), ds -300 cm.
+backwards = put(put(intent, 25 + 8, ">h", -5), 25 + 8 + 2, ">I", (-300 & 0xFFFFFF) << 8 | intent[25 + 8 + 5])
+cases.append(("intent with a point behind", backwards, "ok"))
+# Seeded random mutations of those: bytes set, bits flipped (the presence word's often), cut
+# or extended; the codec decides what they are.
 rng = random.Random(16)
-for k in range(300):
-    b = bytearray(rng.choice([intent, request]))
-    for _ in range(rng.randint(1, 4)):
-        b[rng.randrange(len(b))] = rng.randrange(256)
-    b = bytes(b[:rng.randint(1, len(b) + 3)]) + bytes(rng.randrange(256) for _ in range(rng.choice([0, 0, 2])))
-    cases.append((f"random mutation {k}", b, None))
+for k in range(2000):
+    original = rng.choice(samples)
+    b = bytearray(original)
+    for _ in range(rng.randint(1, 3)):
+        kind = rng.randrange(4)
+        if kind == 0:
+            b[rng.randrange(len(b))] = rng.randrange(256)
+        elif kind == 1:
+            b[rng.randrange(len(b))] ^= 1 << rng.randrange(8)
+        elif kind == 2 and len(b) > 3:
+            b[rng.choice([2, 3])] ^= 1 << rng.randrange(8)
+        elif len(b) > 1:
+            b = b[:rng.randrange(1, len(b))] if rng.random() < 0.7 else b + bytes([rng.randrange(256)])
+    cases.append((f"random mutation {k} of a transmitted {TYPES[original[1]]}", bytes(b), None))
 write_pcap(f"{work}/malformed.pcap", [(0, i, frame(p)) for i, (_, p, _) in enumerate(cases)])
 rows = tshark(f"{work}/malformed.pcap", ["frame.number", "mscm.error", "_ws.expert.group",
-                                           "_ws.expert.severity", "mscm.malformed.truncated"])
+                                           "_ws.expert.severity", "mscm.point.time",
+                                           "mscm.point.position"])
 if len(rows) != len(cases):
     die(f"tshark printed {len(rows)} rows for {len(cases)} crafted frames")
 MALFORMED = str(0x07000000)  # PI_MALFORMED
 ERROR = str(0x00800000)  # PI_ERROR
+r = rows[[c[0] for c in cases].index("intent with a point behind")]
+ts, x = struct.unpack_from(">I", intent, 4)[0] * 0.001, struct.unpack_from(">I", intent, 14)[0] * 0.01
+got = (float(r["mscm.point.time"].split(",")[1]), float(r["mscm.point.position"].split(",")[1]))
+if abs(got[0] - (ts - 0.05)) > 1e-6 or abs(got[1] - (x - 3.0)) > 1e-6:
+    fail(f"a point 50 ms before the timestamp and 3 m behind: decoded at {got}, "
+         f"expected ({ts - 0.05:.3f}, {x - 3.0:.2f})")
+codec = codec_verdicts([p for _, p, _ in cases])
 seen = Counter()
-for (what, payload, want), r in zip(cases, rows):
+for (what, payload, want), r, truth in zip(cases, rows, codec):
     got = r["mscm.error"]
     seen[got] += 1
+    if want is not None and truth != want:
+        die(f"crafted '{what}': the codec says {truth!r}, the check expected {want!r}")
+    want = truth  # the dissector's verdict is the codec's, first problem first
     groups, sev = r["_ws.expert.group"].split(","), r["_ws.expert.severity"].split(",")
     if got == "":
         fail(f"crafted '{what}': not dissected (no mscm.error)")
@@ -386,7 +465,8 @@ for (what, payload, want), r in zip(cases, rows):
     elif got != "ok" and (MALFORMED not in groups or ERROR not in sev):
         fail(f"crafted '{what}': {got} without a Malformed/Error expert info "
              f"(groups {r['_ws.expert.group']!r}, severities {r['_ws.expert.severity']!r})")
-print(f"[check-dissector] {len(cases)} crafted frames: {dict(seen)}", file=sys.stderr)
+print(f"[check-dissector] {len(cases)} crafted frames, verdicts as MscmCodec's: {dict(seen)}",
+      file=sys.stderr)
 
 # The EtherType preference moves the dissector.
 moved = f"{work}/moved.pcap"
