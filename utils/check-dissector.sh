@@ -250,7 +250,10 @@ F = ["frame.number", "frame.time_epoch", "wlan.ta", "mscm.version", "mscm.type",
      "mscm.maneuver.affected", "mscm.response.accepted", "mscm.trajectory.count",
      "mscm.point.dt.raw", "mscm.point.ds.raw", "mscm.point.lane", "mscm.point.speed.raw",
      "_ws.expert", "mscm.timestamp", "mscm.position", "mscm.speed", "mscm.vehicle_length",
-     "mscm.point.time", "mscm.point.position", "mscm.point.speed"]
+     "mscm.point.time", "mscm.point.position", "mscm.point.speed", "mscm.acceleration",
+     "mscm.acceleration.raw", "mscm.maneuver.start_time", "mscm.maneuver.start_time.ms",
+     "mscm.maneuver.end_time", "mscm.maneuver.end_time.ms", "mscm.maneuver.min_speed",
+     "mscm.maneuver.min_speed.raw", "mscm.maneuver.max_speed", "mscm.maneuver.max_speed.raw"]
 rows = tshark(f"{work}/tx.pcap", F)
 if len(rows) != len(tx_records):
     die(f"tshark printed {len(rows)} rows for {len(tx_records)} frames")
@@ -287,7 +290,13 @@ for r, node, payload in zip(rows, origin, payloads):
     si = [(r["mscm.timestamp"], int(r["mscm.timestamp.ms"]) * 0.001),
           (r["mscm.position"], int(r["mscm.position.cm"]) * 0.01),
           (r["mscm.speed"], int(r["mscm.speed.raw"]) * 0.02),
-          (r["mscm.vehicle_length"], int(r["mscm.vehicle_length.cm"]) * 0.01)]
+          (r["mscm.vehicle_length"], int(r["mscm.vehicle_length.cm"]) * 0.01),
+          (r["mscm.acceleration"], int(r["mscm.acceleration.raw"]) * 0.01)]
+    for field, unit in (("mscm.maneuver.start_time", 0.001), ("mscm.maneuver.end_time", 0.001),
+                        ("mscm.maneuver.min_speed", 0.02), ("mscm.maneuver.max_speed", 0.02)):
+        raw = r[field + (".ms" if unit == 0.001 else ".raw")]
+        if raw or r[field]:
+            si.append((r[field] or "nan", int(raw or 0) * unit))
     if any(abs(float(v) - want) > 1e-6 for v, want in si):
         fail(f"{where}: SI values {[v for v, _ in si]}, expected {[w for _, w in si]}")
     if name == "intent":
