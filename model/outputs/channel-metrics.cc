@@ -56,6 +56,15 @@ PairKey(uint32_t sender, uint32_t receiver)
     return (static_cast<uint64_t>(sender) << 32) | receiver;
 }
 
+/// \return the home slot of a pair key in a table of mask + 1 slots (splitmix64's finalizer)
+std::size_t
+PairSlot(uint64_t key, std::size_t mask)
+{
+    key = (key ^ (key >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    key = (key ^ (key >> 27)) * 0x94d049bb133111ebULL;
+    return static_cast<std::size_t>(key ^ (key >> 31)) & mask;
+}
+
 } // namespace
 
 TypeId
@@ -115,6 +124,7 @@ ChannelMetrics::ChannelMetrics()
       m_start(Seconds(0)),
       m_end(Time::Max()),
       m_nodes(0),
+      m_pairs(0),
       m_framesSent(0),
       m_intentsSent(0)
 {
@@ -267,11 +277,12 @@ ChannelMetrics::NotifyOutcome(uint32_t sender,
         return;
     }
     const int64_t now = t.GetTimeStep();
-    auto [it, inserted] = m_lastReception.try_emplace(PairKey(sender, receiver), now);
+    bool inserted = false;
+    int64_t& last = LastReception(PairKey(sender, receiver), now, inserted);
     if (!inserted)
     {
-        const int64_t previous = it->second;
-        it->second = now;
+        const int64_t previous = last;
+        last = now;
         if (in && distance >= m_bandEdges.front())
         {
             auto band = std::upper_bound(m_bandEdges.begin(), m_bandEdges.end(), distance);
@@ -280,6 +291,51 @@ ChannelMetrics::NotifyOutcome(uint32_t sender,
                 m_irt[band - m_bandEdges.begin() - 1].Add(Time(now - previous).GetSeconds());
             }
         }
+    }
+}
+
+int64_t&
+ChannelMetrics::LastReception(uint64_t key, int64_t now, bool& inserted)
+{
+    if (2 * (m_pairs + 1) > m_lastReception.size())
+    {
+        // Kept at most half full: twice the slots, every pair put again.
+        std::vector<std::pair<uint64_t, int64_t>> old(
+            std::max<std::size_t>(1024, 2 * m_lastReception.size()),
+            {EMPTY_PAIR, 0});
+        old.swap(m_lastReception);
+        const std::size_t mask = m_lastReception.size() - 1;
+        for (const auto& slot : old)
+        {
+            if (slot.first != EMPTY_PAIR)
+            {
+                std::size_t k = PairSlot(slot.first, mask);
+                while (m_lastReception[k].first != EMPTY_PAIR)
+                {
+                    k = (k + 1) & mask;
+                }
+                m_lastReception[k] = slot;
+            }
+        }
+    }
+    const std::size_t mask = m_lastReception.size() - 1;
+    std::size_t k = PairSlot(key, mask);
+    while (true)
+    {
+        auto& slot = m_lastReception[k];
+        if (slot.first == key)
+        {
+            inserted = false;
+            return slot.second;
+        }
+        if (slot.first == EMPTY_PAIR)
+        {
+            slot = {key, now};
+            ++m_pairs;
+            inserted = true;
+            return slot.second;
+        }
+        k = (k + 1) & mask;
     }
 }
 

@@ -16,7 +16,6 @@
 #include <deque>
 #include <iosfwd>
 #include <string>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -252,6 +251,18 @@ class ChannelMetrics : public Object
     /// \param node grows the per-node vectors to hold node
     void GrowNodes(uint32_t node);
 
+    /**
+     * \brief The last reception time of a pair, inserted with a value if the pair is new.
+     * \param key the pair's key (never EMPTY_PAIR)
+     * \param now the value a new pair gets [ns]
+     * \param inserted set to true if the pair was new
+     * \return its slot's value
+     */
+    int64_t& LastReception(uint64_t key, int64_t now, bool& inserted);
+
+    /// The key of an empty slot of m_lastReception (no sender has the identifier 2^32 - 1).
+    static constexpr uint64_t EMPTY_PAIR = ~static_cast<uint64_t>(0);
+
     double m_binWidth;                 //!< distance bin [m]
     double m_maxDistance;              //!< largest distance of a potential receiver [m]
     std::string m_irtBands;            //!< band edges as text
@@ -267,12 +278,15 @@ class ChannelMetrics : public Object
     std::vector<int64_t> m_busy;                                   //!< per node: busy [ns]
     std::vector<int64_t> m_busyUntil;                              //!< per node: merged end [ns]
     std::vector<std::deque<std::pair<uint64_t, int64_t>>> m_queue; //!< per node: enqueued
-    std::unordered_map<uint64_t, int64_t> m_lastReception; //!< per pair: last send time [ns]
-    std::vector<double> m_bandEdges;                       //!< IRT band edges [m]
-    std::vector<LogHistogram> m_irt;                       //!< per band
-    LogHistogram m_accessDelay;                            //!< access delays [s]
-    uint64_t m_framesSent;                                 //!< frames sent in the window
-    uint64_t m_intentsSent;                                //!< Intents sent in the window
+    /// Per pair: last send time [ns]; open addressing with linear probing (one cache miss per
+    /// reception instead of a node-based map's two and an allocation per new pair)
+    std::vector<std::pair<uint64_t, int64_t>> m_lastReception;
+    std::size_t m_pairs;             //!< pairs in m_lastReception
+    std::vector<double> m_bandEdges; //!< IRT band edges [m]
+    std::vector<LogHistogram> m_irt; //!< per band
+    LogHistogram m_accessDelay;      //!< access delays [s]
+    uint64_t m_framesSent;           //!< frames sent in the window
+    uint64_t m_intentsSent;          //!< Intents sent in the window
 };
 
 } // namespace ns3
