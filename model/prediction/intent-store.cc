@@ -20,20 +20,20 @@ IntentStore::Add(std::shared_ptr<const ReceivedIntent> intent, double receptionT
     const uint32_t sender = intent->GetSender();
     const double timestamp = intent->GetTimestamp();
     // The held Intent's timestamp is in the entry: no visit to the old Intent (a cache miss per
-    // reception, every receiver holding ~200 senders).
-    auto it = std::lower_bound(m_entries.begin(),
-                               m_entries.end(),
-                               sender,
-                               [](const Entry& e, uint32_t id) { return e.sender < id; });
-    if (it != m_entries.end() && it->sender == sender)
+    // reception, every receiver holding ~200 senders); the search runs over the senders alone
+    // (4 bytes each, a few cache lines) rather than the entries.
+    const auto at = std::lower_bound(m_senders.begin(), m_senders.end(), sender);
+    const auto k = static_cast<std::size_t>(at - m_senders.begin());
+    if (at != m_senders.end() && *at == sender)
     {
-        if (!(timestamp > it->timestamp))
+        Entry& held = m_entries[k];
+        if (!(timestamp > held.timestamp))
         {
             return false;
         }
-        it->receivedAt = receptionTime;
-        it->timestamp = timestamp;
-        it->intent = std::move(intent);
+        held.receivedAt = receptionTime;
+        held.timestamp = timestamp;
+        held.intent = std::move(intent);
         return true;
     }
     Entry e;
@@ -41,18 +41,16 @@ IntentStore::Add(std::shared_ptr<const ReceivedIntent> intent, double receptionT
     e.receivedAt = receptionTime;
     e.timestamp = timestamp;
     e.intent = std::move(intent);
-    m_entries.insert(it, std::move(e));
+    m_entries.insert(m_entries.begin() + k, std::move(e));
+    m_senders.insert(at, sender);
     return true;
 }
 
 const IntentStore::Entry*
 IntentStore::Find(uint32_t sender) const
 {
-    auto it = std::lower_bound(m_entries.begin(),
-                               m_entries.end(),
-                               sender,
-                               [](const Entry& e, uint32_t id) { return e.sender < id; });
-    return (it != m_entries.end() && it->sender == sender) ? &*it : nullptr;
+    const auto at = std::lower_bound(m_senders.begin(), m_senders.end(), sender);
+    return (at != m_senders.end() && *at == sender) ? &m_entries[at - m_senders.begin()] : nullptr;
 }
 
 uint32_t
@@ -64,6 +62,11 @@ IntentStore::Expire(double now, double maxAge)
                        m_entries.end(),
                        [now, maxAge](const Entry& e) { return !IsFresh(e, now, maxAge); }),
         m_entries.end());
+    m_senders.clear();
+    for (const Entry& e : m_entries)
+    {
+        m_senders.push_back(e.sender);
+    }
     return static_cast<uint32_t>(before - m_entries.size());
 }
 

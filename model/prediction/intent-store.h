@@ -67,11 +67,12 @@ class IntentStore
      * \param entry an entry
      * \param now current time [s]
      * \param maxAge maximum age [s]
-     * \return true if the entry's Intent is at most maxAge old
+     * \return true if the entry's Intent is at most maxAge old (by the entry's copy of its
+     * timestamp: no visit to the Intent)
      */
     static bool IsFresh(const Entry& entry, double now, double maxAge)
     {
-        return now - entry.intent->GetTimestamp() <= maxAge;
+        return now - entry.timestamp <= maxAge;
     }
 
     /**
@@ -104,10 +105,12 @@ class IntentStore
     void Clear()
     {
         m_entries.clear();
+        m_senders.clear();
     }
 
   private:
-    std::vector<Entry> m_entries; //!< sorted by sender
+    std::vector<Entry> m_entries;    //!< sorted by sender
+    std::vector<uint32_t> m_senders; //!< m_entries' senders, in the same order (the search key)
 };
 
 } // namespace ns3
