@@ -220,10 +220,18 @@ IntentV2xPredictor::Tabulate(uint64_t step0, uint32_t steps)
     {
         const uint32_t i = m_heard[r];
         const ReceivedIntent* in = m_follow[i];
+        const double offsetS = m_offsetS[i];
+        const double offsetV = m_offsetV[i];
         for (uint32_t k = 0; k < steps; ++k)
         {
+            // SnapOne at the clock's step step0 + k + 1, the Intent's table read by step number.
             Snap& f = m_future[static_cast<size_t>(k) * h + r];
-            SnapOne(in, i, m_futureTime[k], f);
+            double s;
+            double v;
+            f.a = in->AtStep(static_cast<int64_t>(step0 + k + 1), dt, s, v, f.lane);
+            const double tau = m_futureTime[k] - m_t0;
+            f.s = s + offsetS + offsetV * tau;
+            f.v = std::max(0.0, v + offsetV);
         }
     }
 }

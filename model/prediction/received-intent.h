@@ -147,6 +147,32 @@ class ReceivedIntent
     double At(double t, double& s, double& v, uint32_t& lane) const;
 
     /**
+     * \brief At(static_cast<double>(step) * gridStep): a time of the clock given by its step
+     * number, so that a table built with the same grid step is read without a search or a
+     * check of the time (k * gridStep are distinct doubles for distinct |k| < 2^52, so the
+     * step number names the table entry At() would find). Same results as At() bit for bit.
+     * \param step the clock's step number
+     * \param gridStep the clock's step [s]
+     * \param s position, unwrapped [m]
+     * \param v speed [m/s]
+     * \param lane lane within the direction
+     * \return the acceleration [m/s^2]
+     */
+    double AtStep(int64_t step, double gridStep, double& s, double& v, uint32_t& lane) const
+    {
+        const int64_t r = step - m_gridFirst;
+        if (gridStep == m_gridStep && r >= 0 && r < static_cast<int64_t>(m_grid.size()))
+        {
+            const GridPoint& g = m_grid[static_cast<std::size_t>(r)];
+            s = g.s;
+            v = g.v;
+            lane = g.lane;
+            return g.a;
+        }
+        return At(static_cast<double>(step) * gridStep, s, v, lane);
+    }
+
+    /**
      * \brief At() without the table: always the binary search and the cubic (the reference the
      * table is checked against).
      * \param t time [s]
