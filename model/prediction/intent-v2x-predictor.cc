@@ -374,6 +374,13 @@ IntentV2xPredictor::Forecast(const TrafficState& world,
     scene.Reset(road, egoId, world.GetTime(), dt, GetName());
     const uint32_t n = m_window.GetN();
     m_snapLane.assign(n, 0);
+    // The heard vehicles are put where their Intents say after every step: the stepper moves
+    // the others only.
+    m_placed.assign(n, 0);
+    for (uint32_t i : m_heard)
+    {
+        m_placed[i] = 1;
+    }
     // The window's ego is its vehicle 0 (CopyWindow of {ego}).
     scene.AddWindow(m_window, egoOnly ? 0 : NO_VEHICLE);
     Tabulate(m_window.GetStep(), steps);
@@ -382,7 +389,7 @@ IntentV2xPredictor::Forecast(const TrafficState& world,
         // The world's order within a step: everyone moves; then the lane-change decisions in
         // identifier order, each seeing the lanes as changed by the lower identifiers.
         // (SnapKinematics restores the lane order once the heard vehicles are in place.)
-        m_stepper.Move(m_window, false);
+        m_stepper.MoveExcept(m_window, m_placed);
         SnapKinematics(step);
         SnapLanes(0, egoId);
         m_stepper.Decide(m_window);

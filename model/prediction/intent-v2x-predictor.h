@@ -247,6 +247,7 @@ class IntentV2xPredictor : public TrajectoryPredictor
     std::vector<double> m_offsetV;    //!< per window vehicle: speed anchoring offset [m/s]
     double m_t0 = 0.0;                //!< time of the prediction [s]
     std::vector<uint32_t> m_snapLane; //!< per window vehicle: its Intent's lane now
+    std::vector<uint8_t> m_placed;    //!< per window vehicle: 1 if heard (put in place each step)
     PredictedScene m_planScene;       //!< scratch scene of Plan
     uint32_t m_lastHeard = 0;         //!< heard vehicles in the last window
     uint32_t m_lastSensedOnly = 0;    //!< sensed-only vehicles in the last window

@@ -178,6 +178,19 @@ TrafficStepper::Step(TrafficState& st)
 void
 TrafficStepper::Move(TrafficState& st, bool sortLanes)
 {
+    DoMove(st, sortLanes, nullptr);
+}
+
+void
+TrafficStepper::MoveExcept(TrafficState& st, const std::vector<uint8_t>& placed)
+{
+    NS_ABORT_MSG_IF(placed.size() < st.GetN(), "TrafficStepper::MoveExcept: placed too short");
+    DoMove(st, false, &placed);
+}
+
+void
+TrafficStepper::DoMove(TrafficState& st, bool sortLanes, const std::vector<uint8_t>* placed)
+{
     const uint32_t n = st.GetN();
     const RoadGeometry& road = st.m_road;
     const uint32_t lanes = road.GetLanesPerDirection();
@@ -197,7 +210,50 @@ TrafficStepper::Move(TrafficState& st, bool sortLanes)
 
     // 1. Gather the gaps to the own-lane leader and, for the keep-right rule, to the leader
     // in the lane to the left: one sweep per lane pair, so O(1) per vehicle.
-    for (uint32_t gl = 0; gl < road.GetTotalLanes(); ++gl)
+    // (Vehicles the caller places: no leader; the others the same leaders as the sweep finds,
+    // from their rank and a search of the left lane, both on the sorted lane lists.)
+    if (placed)
+    {
+        const std::vector<uint8_t>& skip = *placed;
+        for (uint32_t i = 0; i < n; ++i)
+        {
+            m_leader[i] = TrafficState::NONE;
+            m_gap[i] = FREE_GAP;
+            m_dv[i] = 0.0;
+            m_useLeft[i] = 0.0;
+            m_gapLeft[i] = FREE_GAP;
+            m_dvLeft[i] = 0.0;
+            if (skip[i])
+            {
+                continue;
+            }
+            const uint32_t gl = st.m_lane[i];
+            const uint32_t l = st.Leader(i);
+            m_leader[i] = l;
+            if (l != TrafficState::NONE)
+            {
+                m_gap[i] = st.Gap(i, l);
+                m_dv[i] = st.m_v[i] - st.m_v[l];
+            }
+            if (!m_config.keepRightRule || gl % lanes + 1 >= lanes)
+            {
+                continue;
+            }
+            const auto& left = st.m_order[gl + 1];
+            const size_t j = st.FirstAhead(gl + 1, st.m_s[i]);
+            const uint32_t ll = j < left.size()
+                                    ? left[j]
+                                    : ((periodic && !left.empty()) ? left[0] : TrafficState::NONE);
+            if (ll != TrafficState::NONE && st.m_v[ll] > m_config.criticalSpeed &&
+                st.m_v[i] > st.m_v[ll])
+            {
+                m_useLeft[i] = 1.0;
+                m_gapLeft[i] = st.Gap(i, ll);
+                m_dvLeft[i] = st.m_v[i] - st.m_v[ll];
+            }
+        }
+    }
+    for (uint32_t gl = 0; !placed && gl < road.GetTotalLanes(); ++gl)
     {
         const auto& lane = st.m_order[gl];
         const size_t m = lane.size();
@@ -284,6 +340,10 @@ TrafficStepper::Move(TrafficState& st, bool sortLanes)
     const double now = st.m_time;
     for (uint32_t i = 0; i < n; ++i)
     {
+        if (placed && (*placed)[i])
+        {
+            continue;
+        }
         const VehicleParams& p = st.m_types[st.m_type[i]];
         if (p.IsObstacle())
         {
@@ -324,8 +384,10 @@ TrafficStepper::Move(TrafficState& st, bool sortLanes)
     // sees a vehicle that drove through its leader, which SortLanes would silently reorder.
     for (uint32_t i = 0; i < n; ++i)
     {
+        // (MoveExcept: a placed vehicle has no leader here, and one that leads is not where
+        // the caller will put it: overlaps with placed vehicles are the caller's to check.)
         const uint32_t l = m_leader[i];
-        if (l != TrafficState::NONE && l != i &&
+        if (l != TrafficState::NONE && l != i && !(placed && (*placed)[l]) &&
             m_gap[i] + (st.m_s[l] - m_sOld[l]) - (st.m_s[i] - m_sOld[i]) <= 0.0)
         {
             NoteOverlap(st, i, l);
@@ -336,7 +398,7 @@ TrafficStepper::Move(TrafficState& st, bool sortLanes)
         const double L = road.GetLength();
         for (uint32_t i = 0; i < n; ++i)
         {
-            if (st.m_s[i] >= L)
+            if (st.m_s[i] >= L && !(placed && (*placed)[i]))
             {
                 st.m_s[i] -= L;
                 ++m_crossings[st.m_lane[i]];

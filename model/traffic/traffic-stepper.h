@@ -101,6 +101,20 @@ class TrafficStepper
     void Move(TrafficState& state, bool sortLanes = true);
 
     /**
+     * \brief Move() for a state some of whose vehicles the caller puts in place itself after
+     * the step (a predictor following received Intents): only the others are gathered,
+     * overridden, checked for overlaps and wrapped. Their accelerations, positions and speeds
+     * are what Move() gives them, bit for bit: the car-following model is still evaluated over
+     * the whole arrays (the same vectorised expressions, each vehicle at its own index), with
+     * no leader for a placed vehicle. The lane order is not restored (as Move(state, false));
+     * overlaps with a placed vehicle are not counted (GetOverlapCount).
+     * \param state the state (its lanes sorted, as after SortLanes)
+     * \param placed per vehicle index: nonzero if the caller sets its kinematics (SetKinematics)
+     * before anything reads them; their positions, speeds and accelerations are left unspecified
+     */
+    void MoveExcept(TrafficState& state, const std::vector<uint8_t>& placed);
+
+    /**
      * \brief The second half of Step(): the due lane-change decisions, then the release of
      * the profiles that ended. Between the halves a predictor may put the vehicles it follows
      * from outside (received Intents) where they are, so that the decisions see them there.
@@ -200,6 +214,14 @@ class TrafficStepper
     }
 
   private:
+    /**
+     * \brief Move() and MoveExcept().
+     * \param state the state
+     * \param sortLanes restore the lane order
+     * \param placed nullptr (every vehicle), or the vehicles the caller puts in place
+     */
+    void DoMove(TrafficState& state, bool sortLanes, const std::vector<uint8_t>* placed);
+
     /// \brief Takes the due lane-change decisions.
     void ChangeLanes(TrafficState& state);
 
