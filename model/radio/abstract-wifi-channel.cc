@@ -120,6 +120,7 @@ AbstractWifiChannel::DoDispose()
 {
     m_stations.clear();
     m_recent.clear();
+    m_slotPool.clear();
     m_loss = nullptr;
     m_delay = nullptr;
     m_random = nullptr;
@@ -317,6 +318,11 @@ AbstractWifiChannel::Prune()
            m_recent.front()->start + m_recent.front()->duration + m_maxDelay + m_maxDelay <
                oldestLive)
     {
+        // Nothing reads the slots of a transmission out of m_recent: its buffer serves again.
+        if (m_slotPool.size() < 64)
+        {
+            m_slotPool.push_back(std::move(m_recent.front()->slots));
+        }
         m_recent.pop_front();
     }
 }
@@ -324,15 +330,12 @@ AbstractWifiChannel::Prune()
 int64_t
 AbstractWifiChannel::FindEntry(const Transmission& tx, uint32_t station)
 {
-    auto it =
-        std::lower_bound(tx.rx.begin(), tx.rx.end(), station, [](const Reception& r, uint32_t s) {
-            return r.station < s;
-        });
-    if (it == tx.rx.end() || it->station != station)
+    if (station >= tx.slots.size())
     {
         return -1;
     }
-    return it - tx.rx.begin();
+    const Slot& slot = tx.slots[station];
+    return (slot.serial == tx.serial && slot.entry >= 0) ? slot.entry : -1;
 }
 
 double
@@ -345,10 +348,13 @@ AbstractWifiChannel::PowerAt(Transmission& tx,
     {
         return tx.rx[entry].fate == FATE_BELOW ? 0.0 : tx.rx[entry].powerW;
     }
-    auto lazy = tx.lazyPowerW.find(station);
-    if (lazy != tx.lazyPowerW.end())
+    if (station < tx.slots.size())
     {
-        return lazy->second;
+        const Slot& slot = tx.slots[station];
+        if (slot.serial == tx.serial && slot.entry == SLOT_LAZY)
+        {
+            return slot.powerW;
+        }
     }
     // A weak signal, needed now.
     const Station& st = m_stations[station];
@@ -366,15 +372,17 @@ AbstractWifiChannel::PowerAt(Transmission& tx,
                                       CalculateDistance(tx.position, image));
         powerW = dbm < m_p.rxSensitivityDbm ? 0.0 : DbmToW(dbm);
     }
-    tx.lazyPowerW.emplace(station, powerW);
+    if (station < tx.slots.size())
+    {
+        tx.slots[station] = {tx.serial, SLOT_LAZY, powerW};
+    }
     return powerW;
 }
 
 bool
 AbstractWifiChannel::OutOfReach(const Transmission& tx, uint32_t station) const
 {
-    const double x = WrapX(tx.position.x);
-    double dx = std::abs(m_x[station] - x);
+    double dx = std::abs(m_x[station] - tx.x);
     dx = std::min(dx, m_length - dx);
     return dx > m_sensitivityRange + m_margin;
 }
@@ -702,17 +710,28 @@ AbstractWifiChannel::Transmit(uint32_t station,
     tx->duration = duration;
     tx->packet = packet;
     tx->protocol = protocol;
+    tx->x = WrapX(tx->position.x);
     Prune();
+    if (!m_slotPool.empty())
+    {
+        tx->slots = std::move(m_slotPool.back());
+        m_slotPool.pop_back();
+    }
+    if (tx->slots.size() < m_stations.size())
+    {
+        // Serial ~0 is never a transmission's: the new slots are invalid.
+        tx->slots.resize(m_stations.size(), Slot{~static_cast<uint64_t>(0), -1, 0.0});
+    }
     // Overlapping in time and near enough that some station has both (a reception entry, or a
     // signal within the sensitivity range, both found by the index's x): beyond that neither
     // can interfere with the other anywhere, and the flag only skips work that finds nothing.
-    const double senderX = WrapX(tx->position.x);
+    const double senderX = tx->x;
     const double interferenceReach = 2.0 * std::max(reach, m_sensitivityRange + m_margin) + 1.0;
     for (auto& other : m_recent)
     {
         if (other->start + other->duration + m_maxDelay + m_maxDelay > now)
         {
-            double dx = std::abs(WrapX(other->position.x) - senderX);
+            double dx = std::abs(other->x - senderX);
             dx = std::min(dx, m_length - dx);
             if (dx <= interferenceReach)
             {
@@ -756,16 +775,18 @@ AbstractWifiChannel::Transmit(uint32_t station,
             {
                 r.fate = FATE_BELOW;
                 r.powerW = DbmToW(dbm);
+                tx->slots[c] = {tx->serial, static_cast<int64_t>(tx->rx.size()), 0.0};
                 tx->rx.push_back(r);
             }
             else
             {
-                tx->lazyPowerW.emplace(c, 0.0);
+                tx->slots[c] = {tx->serial, SLOT_LAZY, 0.0};
             }
             continue;
         }
         r.fate = FATE_UNDETECTED;
         r.powerW = DbmToW(dbm);
+        tx->slots[c] = {tx->serial, static_cast<int64_t>(tx->rx.size()), 0.0};
         tx->rx.push_back(r);
         Arrive(tx, static_cast<uint32_t>(tx->rx.size() - 1));
     }

@@ -20,7 +20,6 @@
 #include <cstdint>
 #include <deque>
 #include <optional>
-#include <unordered_map>
 #include <vector>
 
 namespace ns3
@@ -218,18 +217,32 @@ class AbstractWifiChannel : public Channel
         double distance;  //!< horizontal distance at the start [m]
     };
 
+    /// What the channel knows of one transmission at one station (Transmission::slots).
+    struct Slot
+    {
+        uint64_t serial; //!< the transmission's serial if the slot is valid for it
+        int64_t entry;   //!< the station's entry in rx, or SLOT_LAZY
+        double powerW;   //!< SLOT_LAZY: the power computed for PowerAt [W]
+    };
+
+    /// Slot::entry of a station without an entry whose power is known (Slot::powerW).
+    static constexpr int64_t SLOT_LAZY = -2;
+
     /// One transmission and its signal at every station it reaches.
     struct Transmission : public SimpleRefCount<Transmission>
     {
-        uint64_t serial;                                 //!< order of transmissions
-        uint32_t sender;                                 //!< sending station
-        Vector position;                                 //!< sender's position at the start
-        Time start;                                      //!< first bit at the sender
-        Time duration;                                   //!< on the air
-        Ptr<const Packet> packet;                        //!< the payload
-        uint16_t protocol;                               //!< its protocol number
-        std::vector<Reception> rx;                       //!< by station, ascending
-        std::unordered_map<uint32_t, double> lazyPowerW; //!< weak signals computed later
+        uint64_t serial;           //!< order of transmissions
+        uint32_t sender;           //!< sending station
+        Vector position;           //!< sender's position at the start
+        Time start;                //!< first bit at the sender
+        Time duration;             //!< on the air
+        Ptr<const Packet> packet;  //!< the payload
+        uint16_t protocol;         //!< its protocol number
+        std::vector<Reception> rx; //!< by station, ascending
+        double x = 0.0;            //!< the sender's x on the road at the start (WrapX) [m]
+        /// By station index: its entry in rx, or the power of a weak signal computed later
+        /// (valid where the slot's serial is this transmission's: buffers are reused unfilled)
+        std::vector<Slot> slots;
         bool overlapped = false; //!< another transmission overlaps it in time and space
         bool ended = false;      //!< its end was processed
     };
@@ -431,6 +444,7 @@ class AbstractWifiChannel : public Channel
     Ptr<UniformRandomVariable> m_random;          //!< reception draws
     std::vector<Station> m_stations;              //!< stations by index
     std::deque<Ptr<Transmission>> m_recent;       //!< transmissions that may overlap
+    std::vector<std::vector<Slot>> m_slotPool;    //!< slot buffers of pruned transmissions
     uint64_t m_serial;                            //!< next transmission serial
     std::vector<std::vector<uint32_t>> m_buckets; //!< stations by bucket along x
     std::vector<double> m_x;                      //!< their wrapped x at refresh [m]
