@@ -49,16 +49,9 @@ ParseEdges(const std::string& text)
     return edges.size() >= 2 ? edges : std::vector<double>{};
 }
 
-/// \return the pair key of (sender, receiver)
-uint64_t
-PairKey(uint32_t sender, uint32_t receiver)
-{
-    return (static_cast<uint64_t>(sender) << 32) | receiver;
-}
-
-/// \return the home slot of a pair key in a table of mask + 1 slots (splitmix64's finalizer)
+/// \return the home slot of a receiver's key in a table of mask + 1 slots (splitmix64's finalizer)
 std::size_t
-PairSlot(uint64_t key, std::size_t mask)
+ReceiverSlot(uint64_t key, std::size_t mask)
 {
     key = (key ^ (key >> 30)) * 0xbf58476d1ce4e5b9ULL;
     key = (key ^ (key >> 27)) * 0x94d049bb133111ebULL;
@@ -124,7 +117,6 @@ ChannelMetrics::ChannelMetrics()
       m_start(Seconds(0)),
       m_end(Time::Max()),
       m_nodes(0),
-      m_pairs(0),
       m_framesSent(0),
       m_intentsSent(0)
 {
@@ -278,7 +270,7 @@ ChannelMetrics::NotifyOutcome(uint32_t sender,
     }
     const int64_t now = t.GetTimeStep();
     bool inserted = false;
-    int64_t& last = LastReception(PairKey(sender, receiver), now, inserted);
+    int64_t& last = LastReception(sender, receiver, now, inserted);
     if (!inserted)
     {
         const int64_t previous = last;
@@ -295,43 +287,49 @@ ChannelMetrics::NotifyOutcome(uint32_t sender,
 }
 
 int64_t&
-ChannelMetrics::LastReception(uint64_t key, int64_t now, bool& inserted)
+ChannelMetrics::LastReception(uint32_t sender, uint32_t receiver, int64_t now, bool& inserted)
 {
-    if (2 * (m_pairs + 1) > m_lastReception.size())
+    if (sender >= m_lastReception.size())
     {
-        // Kept at most half full: twice the slots, every pair put again.
-        std::vector<std::pair<uint64_t, int64_t>> old(
-            std::max<std::size_t>(1024, 2 * m_lastReception.size()),
-            {EMPTY_PAIR, 0});
-        old.swap(m_lastReception);
-        const std::size_t mask = m_lastReception.size() - 1;
+        m_lastReception.resize(static_cast<std::size_t>(sender) + 1);
+    }
+    ReceiverTable& table = m_lastReception[sender];
+    const uint32_t key = receiver + 1; // 0: an empty slot
+    if (2 * (table.n + 1) > table.slots.size())
+    {
+        // Kept at most half full: twice the slots, every receiver put again.
+        std::vector<std::pair<uint32_t, int64_t>> old(
+            std::max<std::size_t>(64, 2 * table.slots.size()),
+            {0, 0});
+        old.swap(table.slots);
+        const std::size_t mask = table.slots.size() - 1;
         for (const auto& slot : old)
         {
-            if (slot.first != EMPTY_PAIR)
+            if (slot.first != 0)
             {
-                std::size_t k = PairSlot(slot.first, mask);
-                while (m_lastReception[k].first != EMPTY_PAIR)
+                std::size_t k = ReceiverSlot(slot.first, mask);
+                while (table.slots[k].first != 0)
                 {
                     k = (k + 1) & mask;
                 }
-                m_lastReception[k] = slot;
+                table.slots[k] = slot;
             }
         }
     }
-    const std::size_t mask = m_lastReception.size() - 1;
-    std::size_t k = PairSlot(key, mask);
+    const std::size_t mask = table.slots.size() - 1;
+    std::size_t k = ReceiverSlot(key, mask);
     while (true)
     {
-        auto& slot = m_lastReception[k];
+        auto& slot = table.slots[k];
         if (slot.first == key)
         {
             inserted = false;
             return slot.second;
         }
-        if (slot.first == EMPTY_PAIR)
+        if (slot.first == 0)
         {
             slot = {key, now};
-            ++m_pairs;
+            ++table.n;
             inserted = true;
             return slot.second;
         }

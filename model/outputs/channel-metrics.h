@@ -253,15 +253,23 @@ class ChannelMetrics : public Object
 
     /**
      * \brief The last reception time of a pair, inserted with a value if the pair is new.
-     * \param key the pair's key (never EMPTY_PAIR)
+     * \param sender the sender
+     * \param receiver the receiver (< 2^32 - 1)
      * \param now the value a new pair gets [ns]
      * \param inserted set to true if the pair was new
      * \return its slot's value
      */
-    int64_t& LastReception(uint64_t key, int64_t now, bool& inserted);
+    int64_t& LastReception(uint32_t sender, uint32_t receiver, int64_t now, bool& inserted);
 
-    /// The key of an empty slot of m_lastReception (no sender has the identifier 2^32 - 1).
-    static constexpr uint64_t EMPTY_PAIR = ~static_cast<uint64_t>(0);
+    /// One sender's receivers and their last reception times [ns]: open addressing with linear
+    /// probing, at most half full (the receivers of one frame, reported one after the other,
+    /// find their times in one small table instead of one cache miss each in a table of all
+    /// pairs; no allocation per new pair).
+    struct ReceiverTable
+    {
+        std::vector<std::pair<uint32_t, int64_t>> slots; //!< (receiver + 1, time); 0: empty
+        uint32_t n = 0;                                  //!< receivers held
+    };
 
     double m_binWidth;                 //!< distance bin [m]
     double m_maxDistance;              //!< largest distance of a potential receiver [m]
@@ -278,15 +286,12 @@ class ChannelMetrics : public Object
     std::vector<int64_t> m_busy;                                   //!< per node: busy [ns]
     std::vector<int64_t> m_busyUntil;                              //!< per node: merged end [ns]
     std::vector<std::deque<std::pair<uint64_t, int64_t>>> m_queue; //!< per node: enqueued
-    /// Per pair: last send time [ns]; open addressing with linear probing (one cache miss per
-    /// reception instead of a node-based map's two and an allocation per new pair)
-    std::vector<std::pair<uint64_t, int64_t>> m_lastReception;
-    std::size_t m_pairs;             //!< pairs in m_lastReception
-    std::vector<double> m_bandEdges; //!< IRT band edges [m]
-    std::vector<LogHistogram> m_irt; //!< per band
-    LogHistogram m_accessDelay;      //!< access delays [s]
-    uint64_t m_framesSent;           //!< frames sent in the window
-    uint64_t m_intentsSent;          //!< Intents sent in the window
+    std::vector<ReceiverTable> m_lastReception; //!< by sender: last send time per receiver
+    std::vector<double> m_bandEdges;            //!< IRT band edges [m]
+    std::vector<LogHistogram> m_irt;            //!< per band
+    LogHistogram m_accessDelay;                 //!< access delays [s]
+    uint64_t m_framesSent;                      //!< frames sent in the window
+    uint64_t m_intentsSent;                     //!< Intents sent in the window
 };
 
 } // namespace ns3
