@@ -49,11 +49,13 @@ ParseEdges(const std::string& text)
     return edges.size() >= 2 ? edges : std::vector<double>{};
 }
 
-/// \return the pair key of (sender, receiver)
-uint64_t
-PairKey(uint32_t sender, uint32_t receiver)
+/// \return the home slot of a receiver's key in a table of mask + 1 slots (splitmix64's finalizer)
+std::size_t
+ReceiverSlot(uint64_t key, std::size_t mask)
 {
-    return (static_cast<uint64_t>(sender) << 32) | receiver;
+    key = (key ^ (key >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    key = (key ^ (key >> 27)) * 0x94d049bb133111ebULL;
+    return static_cast<std::size_t>(key ^ (key >> 31)) & mask;
 }
 
 } // namespace
@@ -267,11 +269,12 @@ ChannelMetrics::NotifyOutcome(uint32_t sender,
         return;
     }
     const int64_t now = t.GetTimeStep();
-    auto [it, inserted] = m_lastReception.try_emplace(PairKey(sender, receiver), now);
+    bool inserted = false;
+    int64_t& last = LastReception(sender, receiver, now, inserted);
     if (!inserted)
     {
-        const int64_t previous = it->second;
-        it->second = now;
+        const int64_t previous = last;
+        last = now;
         if (in && distance >= m_bandEdges.front())
         {
             auto band = std::upper_bound(m_bandEdges.begin(), m_bandEdges.end(), distance);
@@ -280,6 +283,57 @@ ChannelMetrics::NotifyOutcome(uint32_t sender,
                 m_irt[band - m_bandEdges.begin() - 1].Add(Time(now - previous).GetSeconds());
             }
         }
+    }
+}
+
+int64_t&
+ChannelMetrics::LastReception(uint32_t sender, uint32_t receiver, int64_t now, bool& inserted)
+{
+    if (sender >= m_lastReception.size())
+    {
+        m_lastReception.resize(static_cast<std::size_t>(sender) + 1);
+    }
+    ReceiverTable& table = m_lastReception[sender];
+    const uint32_t key = receiver + 1; // 0: an empty slot
+    if (2 * (table.n + 1) > table.slots.size())
+    {
+        // Kept at most half full: twice the slots, every receiver put again.
+        std::vector<std::pair<uint32_t, int64_t>> old(
+            std::max<std::size_t>(64, 2 * table.slots.size()),
+            {0, 0});
+        old.swap(table.slots);
+        const std::size_t mask = table.slots.size() - 1;
+        for (const auto& slot : old)
+        {
+            if (slot.first != 0)
+            {
+                std::size_t k = ReceiverSlot(slot.first, mask);
+                while (table.slots[k].first != 0)
+                {
+                    k = (k + 1) & mask;
+                }
+                table.slots[k] = slot;
+            }
+        }
+    }
+    const std::size_t mask = table.slots.size() - 1;
+    std::size_t k = ReceiverSlot(key, mask);
+    while (true)
+    {
+        auto& slot = table.slots[k];
+        if (slot.first == key)
+        {
+            inserted = false;
+            return slot.second;
+        }
+        if (slot.first == 0)
+        {
+            slot = {key, now};
+            ++table.n;
+            inserted = true;
+            return slot.second;
+        }
+        k = (k + 1) & mask;
     }
 }
 

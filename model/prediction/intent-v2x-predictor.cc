@@ -220,10 +220,18 @@ IntentV2xPredictor::Tabulate(uint64_t step0, uint32_t steps)
     {
         const uint32_t i = m_heard[r];
         const ReceivedIntent* in = m_follow[i];
+        const double offsetS = m_offsetS[i];
+        const double offsetV = m_offsetV[i];
         for (uint32_t k = 0; k < steps; ++k)
         {
+            // SnapOne at the clock's step step0 + k + 1, the Intent's table read by step number.
             Snap& f = m_future[static_cast<size_t>(k) * h + r];
-            SnapOne(in, i, m_futureTime[k], f);
+            double s;
+            double v;
+            f.a = in->AtStep(static_cast<int64_t>(step0 + k + 1), dt, s, v, f.lane);
+            const double tau = m_futureTime[k] - m_t0;
+            f.s = s + offsetS + offsetV * tau;
+            f.v = std::max(0.0, v + offsetV);
         }
     }
 }
@@ -376,6 +384,13 @@ IntentV2xPredictor::Forecast(const TrafficState& world,
     scene.Reset(road, egoId, world.GetTime(), dt, GetName());
     const uint32_t n = m_window.GetN();
     m_snapLane.assign(n, 0);
+    // The heard vehicles are put where their Intents say after every step: the stepper moves
+    // the others only.
+    m_placed.assign(n, 0);
+    for (uint32_t i : m_heard)
+    {
+        m_placed[i] = 1;
+    }
     // The window's ego is its vehicle 0 (CopyWindow of {ego}).
     scene.AddWindow(m_window, egoOnly ? 0 : NO_VEHICLE);
     Tabulate(m_window.GetStep(), steps);
@@ -384,7 +399,7 @@ IntentV2xPredictor::Forecast(const TrafficState& world,
         // The world's order within a step: everyone moves; then the lane-change decisions in
         // identifier order, each seeing the lanes as changed by the lower identifiers.
         // (SnapKinematics restores the lane order once the heard vehicles are in place.)
-        m_stepper.Move(m_window, false);
+        m_stepper.MoveExcept(m_window, m_placed);
         SnapKinematics(step);
         SnapLanes(0, egoId);
         m_stepper.Decide(m_window);
