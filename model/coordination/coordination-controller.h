@@ -206,12 +206,6 @@ class CoordinationController : public Object
         return m_separation;
     }
 
-    /// \return a new coordination (and J3186 maneuver) identifier
-    uint32_t NextCoordinationId()
-    {
-        return m_nextId++;
-    }
-
     /// \param r a coordination that starts (its HV sent the first Request)
     void NotifyStarted(const CoordinationRecord& r);
 
@@ -254,7 +248,6 @@ class CoordinationController : public Object
     std::vector<uint8_t> m_equipped;                     //!< by identifier (empty: all)
     std::vector<CoordinationRecord> m_activeRecords;     //!< their records at the start
     MscmStatistics m_stats;                              //!< message counters
-    uint32_t m_nextId = 0;                               //!< next coordination id
 
     Predictor m_predictor;         //!< predictor
     double m_dPred;                //!< window ahead [m]

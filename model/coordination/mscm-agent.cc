@@ -4,6 +4,8 @@
 
 #include "mscm-agent.h"
 
+#include "ns3/abort.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -84,6 +86,14 @@ MscmAgent::SendToRv(MscmMessage::Type type, const Self& self, double now)
         m.status = MscmMessage::COMPLETED;
     }
     Send(m, self, now);
+}
+
+uint32_t
+MscmAgent::NewManeuverId()
+{
+    NS_ABORT_MSG_IF(m_id >= 65536 || m_started >= 65536,
+                    "MscmAgent: maneuver identifiers of vehicle " << m_id << " exhausted");
+    return m_id * 65536 + m_started++;
 }
 
 void

@@ -133,6 +133,15 @@ class MscmAgent
     }
 
     /**
+     * \brief A J3186 maneuver identifier for the HV's next coordination, chosen by the HV
+     * itself (no run-wide counter: a vehicle knows only its own): its station identifier
+     * times 65536 plus the number of coordinations it started before, so that identifiers of
+     * different HVs never meet.
+     * \return the identifier
+     */
+    uint32_t NewManeuverId();
+
+    /**
      * \brief The trigger fired: the vehicle becomes the HV of a new coordination and sends
      * its first Request at once.
      * \param record the coordination as the trigger defined it (id = maneuver id, hv, rv,
@@ -246,10 +255,11 @@ class MscmAgent
     /// \brief Sets a state and reports the change.
     void SetState(Role role, State to, uint32_t maneuverId);
 
-    uint32_t m_id;       //!< own identifier
-    RoadGeometry m_road; //!< the road
-    Config m_config;     //!< settings
-    Actions* m_actions;  //!< what the agent does
+    uint32_t m_id;          //!< own identifier
+    RoadGeometry m_road;    //!< the road
+    Config m_config;        //!< settings
+    Actions* m_actions;     //!< what the agent does
+    uint32_t m_started = 0; //!< coordinations started as HV (NewManeuverId)
 
     State m_hvState = AWARENESS;  //!< HV side
     CoordinationRecord m_record;  //!< the HV's coordination

@@ -369,7 +369,7 @@ MscmApplication::CheckTrigger()
         return;
     }
     CoordinationRecord r;
-    r.id = m_controller->NextCoordinationId();
+    r.id = m_agent->NewManeuverId();
     r.hv = m_vehicle;
     r.rv = d.rv;
     r.direction = w.GetDirection(i);
