@@ -60,9 +60,15 @@ const MscmDecoder::Decoded&
 MscmDecoder::Decode(Ptr<const Packet> packet)
 {
     const uint64_t uid = packet->GetUid();
-    for (const auto& [key, d] : m_cache)
+    const uint32_t bytes = packet->GetSize();
+    // Newest first: the frame a receiver hands up is nearly always one of the last few decoded
+    // (its receivers hand it up within microseconds of each other). A packet is cached at most
+    // once, so the order of the search does not change what is found.
+    const size_t n = m_cache.size();
+    for (size_t k = 1; k <= n; ++k)
     {
-        if (key == uid && d.bytes == packet->GetSize())
+        const auto& [key, d] = m_cache[(m_cacheNext + n - k) % n];
+        if (key == uid && d.bytes == bytes)
         {
             return d;
         }
