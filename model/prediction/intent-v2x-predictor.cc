@@ -273,12 +273,11 @@ IntentV2xPredictor::SnapKinematics(uint32_t k)
 }
 
 void
-IntentV2xPredictor::SnapLanes(uint32_t idFrom, uint32_t idBelow)
+IntentV2xPredictor::SnapLanes(const std::vector<uint32_t>& heard)
 {
-    for (uint32_t i : m_heard)
+    for (uint32_t i : heard)
     {
-        const uint32_t id = m_window.GetId(i);
-        if (id < idFrom || id >= idBelow || m_laneBase + m_snapLane[i] == m_window.GetGlobalLane(i))
+        if (m_laneBase + m_snapLane[i] == m_window.GetGlobalLane(i))
         {
             continue;
         }
@@ -377,9 +376,13 @@ IntentV2xPredictor::Forecast(const TrafficState& world,
     // The heard vehicles are put where their Intents say after every step: the stepper moves
     // the others only.
     m_placed.assign(n, 0);
+    m_heardBelow.clear();
+    m_heardAbove.clear();
     for (uint32_t i : m_heard)
     {
         m_placed[i] = 1;
+        // The lane changes of a step go in identifier order around the ego's decision.
+        (m_window.GetId(i) < egoId ? m_heardBelow : m_heardAbove).push_back(i);
     }
     // The window's ego is its vehicle 0 (CopyWindow of {ego}).
     scene.AddWindow(m_window, egoOnly ? 0 : NO_VEHICLE);
@@ -391,9 +394,9 @@ IntentV2xPredictor::Forecast(const TrafficState& world,
         // (SnapKinematics restores the lane order once the heard vehicles are in place.)
         m_stepper.MoveExcept(m_window, m_placed);
         SnapKinematics(step);
-        SnapLanes(0, egoId);
+        SnapLanes(m_heardBelow);
         m_stepper.Decide(m_window);
-        SnapLanes(egoId + 1, TrafficState::NONE);
+        SnapLanes(m_heardAbove);
         scene.AppendWindow(m_window);
     }
 }

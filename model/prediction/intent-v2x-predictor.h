@@ -221,12 +221,10 @@ class IntentV2xPredictor : public TrajectoryPredictor
     void SnapKinematics(uint32_t k);
 
     /**
-     * \brief Moves the heard vehicles with identifiers in [idFrom, idBelow) to the lanes noted
-     * by the last SnapKinematics().
-     * \param idFrom first identifier
-     * \param idBelow identifier bound (excluded)
+     * \brief Moves heard vehicles to the lanes noted by the last SnapKinematics(), in order.
+     * \param heard their window indices (m_heardBelow or m_heardAbove)
      */
-    void SnapLanes(uint32_t idFrom, uint32_t idBelow);
+    void SnapLanes(const std::vector<uint32_t>& heard);
 
     const TrafficStepper* m_source;              //!< the traffic's stepper
     TrafficStepper m_stepper;                    //!< same model, own scratch space
@@ -243,14 +241,16 @@ class IntentV2xPredictor : public TrajectoryPredictor
     std::vector<double> m_futureTime;            //!< Tabulate: the window's time at each step
     std::vector<Snap> m_future;                  //!< Tabulate: [step][heard vehicle]
     uint32_t m_laneBase = 0;                     //!< global index of the ego direction's lane 0
-    std::vector<double> m_offsetS;    //!< per window vehicle: position anchoring offset [m]
-    std::vector<double> m_offsetV;    //!< per window vehicle: speed anchoring offset [m/s]
-    double m_t0 = 0.0;                //!< time of the prediction [s]
-    std::vector<uint32_t> m_snapLane; //!< per window vehicle: its Intent's lane now
-    std::vector<uint8_t> m_placed;    //!< per window vehicle: 1 if heard (put in place each step)
-    PredictedScene m_planScene;       //!< scratch scene of Plan
-    uint32_t m_lastHeard = 0;         //!< heard vehicles in the last window
-    uint32_t m_lastSensedOnly = 0;    //!< sensed-only vehicles in the last window
+    std::vector<double> m_offsetS;      //!< per window vehicle: position anchoring offset [m]
+    std::vector<double> m_offsetV;      //!< per window vehicle: speed anchoring offset [m/s]
+    double m_t0 = 0.0;                  //!< time of the prediction [s]
+    std::vector<uint32_t> m_snapLane;   //!< per window vehicle: its Intent's lane now
+    std::vector<uint8_t> m_placed;      //!< per window vehicle: 1 if heard (put in place each step)
+    std::vector<uint32_t> m_heardBelow; //!< m_heard with identifiers below the ego's, in order
+    std::vector<uint32_t> m_heardAbove; //!< m_heard with identifiers above the ego's, in order
+    PredictedScene m_planScene;         //!< scratch scene of Plan
+    uint32_t m_lastHeard = 0;           //!< heard vehicles in the last window
+    uint32_t m_lastSensedOnly = 0;      //!< sensed-only vehicles in the last window
 };
 
 } // namespace ns3
