@@ -370,6 +370,24 @@ class ReceivedIntentGridTestCase : public TestCase
             }
         }
         NS_TEST_ASSERT_MSG_EQ(compared, 300u, "every time compared");
+        // AtStep: the same numbers by the clock's step number, on the table's grid step and on
+        // another one (computed then).
+        for (double step : {dt, 0.05})
+        {
+            for (int64_t k = 100; k < 400; ++k)
+            {
+                double s[2];
+                double v[2];
+                double a[2];
+                uint32_t lane[2];
+                a[0] = tabled->At(static_cast<double>(k) * step, s[0], v[0], lane[0]);
+                a[1] = tabled->AtStep(k, step, s[1], v[1], lane[1]);
+                NS_TEST_ASSERT_MSG_EQ(Same(s[0], s[1]), true, "AtStep s at " << k);
+                NS_TEST_ASSERT_MSG_EQ(Same(v[0], v[1]), true, "AtStep v at " << k);
+                NS_TEST_ASSERT_MSG_EQ(Same(a[0], a[1]), true, "AtStep a at " << k);
+                NS_TEST_ASSERT_MSG_EQ(lane[0], lane[1], "AtStep lane at " << k);
+            }
+        }
         // A non-finite or non-positive grid step gives no table.
         for (double bad : {0.0, -0.1, std::numeric_limits<double>::infinity()})
         {

@@ -7,7 +7,10 @@
 #include "ns3/traffic-stepper.h"
 
 #include <cmath>
+#include <cstring>
+#include <random>
 #include <utility>
+#include <vector>
 
 using namespace ns3;
 
@@ -336,6 +339,119 @@ class StepperOverlapTestCase : public TestCase
 
 /**
  * \ingroup intent-sharing-tests
+ * \brief MoveExcept gives the vehicles it moves Move's numbers bit for bit.
+ */
+class StepperMoveExceptTestCase : public TestCase
+{
+  public:
+    StepperMoveExceptTestCase()
+        : TestCase("MoveExcept moves the vehicles not placed exactly as Move does (leaders, "
+                   "keep-right rule, frozen, obstacles, exponents, profiles, the seam)")
+    {
+    }
+
+  private:
+    /// \return true if two doubles have the same bits
+    static bool Same(double x, double y)
+    {
+        return std::memcmp(&x, &y, sizeof(double)) == 0;
+    }
+
+    void DoRun() override
+    {
+        RoadGeometry road(1500.0, 3, 3.5, 2, true, 3.0);
+        VehicleParams car;
+        VehicleParams truck = car;
+        truck.vehicleClass = VehicleParams::TRUCK;
+        truck.length = 12.0;
+        truck.desiredSpeed = 25.0;
+        truck.timeGap = 1.8;
+        truck.maxAcceleration = 0.6;
+        VehicleParams odd = car;
+        odd.exponent = 3.0; // the scalar path of the stepper
+        VehicleParams obstacle = car;
+        obstacle.vehicleClass = VehicleParams::OBSTACLE;
+        TrafficState world(road);
+        world.SetTypes({car, truck, odd, obstacle});
+        std::mt19937 rng(7);
+        std::uniform_real_distribution<double> u(0.0, 1.0);
+        uint32_t id = 0;
+        for (uint32_t dir = 0; dir < 2; ++dir)
+        {
+            for (uint32_t lane = 0; lane < 3; ++lane)
+            {
+                for (uint32_t k = 0; k < 9; ++k)
+                {
+                    TrafficState::VehicleInit init;
+                    init.id = id++;
+                    init.type = k % 4 == 3 ? 1 : (k == 5 ? 2 : 0);
+                    if (dir == 0 && lane == 0 && k == 0)
+                    {
+                        init.type = 3; // one obstacle
+                    }
+                    init.desiredSpeed = 25.0 + 12.0 * u(rng);
+                    init.direction = dir;
+                    init.lane = lane;
+                    init.position = road.Wrap(k * 160.0 + 60.0 * u(rng) + lane * 17.0);
+                    init.speed = init.type == 3 ? 0.0 : 18.0 + 14.0 * u(rng);
+                    init.lanePhase = k % 5;
+                    world.Add(init);
+                }
+            }
+        }
+        world.SortLanes();
+        const uint32_t n = world.GetN();
+        for (uint32_t i = 0; i < n; i += 7)
+        {
+            world.SetFrozen(i, true);
+        }
+        AccelerationProfile brake;
+        brake.active = true;
+        brake.start = 0.0;
+        brake.switchTime = 2.0;
+        brake.end = 4.0;
+        brake.first = -2.0;
+        brake.second = 0.5;
+        world.ImposeProfile(4, brake);
+        TrafficStepper reference;
+        TrafficStepper except;
+        std::vector<uint8_t> placed(n, 0);
+        uint64_t compared = 0;
+        uint64_t differing = 0;
+        for (uint32_t step = 0; step < 300; ++step)
+        {
+            for (uint32_t i = 0; i < n; ++i)
+            {
+                placed[i] = u(rng) < 0.6;
+            }
+            TrafficState a = world;
+            TrafficState b = world;
+            reference.Move(a, false);
+            except.MoveExcept(b, placed);
+            for (uint32_t i = 0; i < n; ++i)
+            {
+                if (placed[i])
+                {
+                    continue;
+                }
+                ++compared;
+                differing += !Same(a.GetPosition(i), b.GetPosition(i)) ||
+                             !Same(a.GetSpeed(i), b.GetSpeed(i)) ||
+                             !Same(a.GetAcceleration(i), b.GetAcceleration(i));
+            }
+            NS_TEST_ASSERT_MSG_EQ(a.GetTime(), b.GetTime(), "the clock advances alike");
+            reference.Step(world);
+        }
+        NS_TEST_ASSERT_MSG_GT(compared, 5000u, "enough vehicles compared");
+        NS_TEST_ASSERT_MSG_EQ(differing, 0u, "moved vehicles identical bit for bit");
+        NS_TEST_ASSERT_MSG_GT(reference.GetCrossings()[0] + reference.GetCrossings()[1],
+                              0u,
+                              "the seam was crossed");
+    }
+};
+
+/**
+ * \ingroup intent-sharing-tests
  * \brief Traffic stepper suite.
  */
 class TrafficStepperTestSuite : public TestSuite
@@ -348,6 +464,7 @@ class TrafficStepperTestSuite : public TestSuite
         AddTestCase(new StepperControlTestCase, TestCase::QUICK);
         AddTestCase(new StepperProfileStepsTestCase, TestCase::QUICK);
         AddTestCase(new StepperOverlapTestCase, TestCase::QUICK);
+        AddTestCase(new StepperMoveExceptTestCase, TestCase::QUICK);
     }
 };
 
