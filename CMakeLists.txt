@@ -43,6 +43,7 @@ set(intent_sharing_sources
     model/prediction/received-intent.cc
     model/prediction/intent-store.cc
     model/prediction/intent-v2x-predictor.cc
+    model/prediction/predictor-set.cc
     model/coordination/lane-change-trigger.cc
     model/coordination/trigger-check.cc
     model/coordination/mscm-agent.cc
@@ -105,6 +106,7 @@ set(intent_sharing_headers
     model/prediction/received-intent.h
     model/prediction/intent-store.h
     model/prediction/intent-v2x-predictor.h
+    model/prediction/predictor-set.h
     model/coordination/lane-change-trigger.h
     model/coordination/coordination-record.h
     model/coordination/trigger-check.h

@@ -207,8 +207,7 @@ CoordinationController::DoDispose()
 {
     m_traffic = nullptr;
     m_apps.clear();
-    m_predictorObj.reset();
-    m_planner.reset();
+    m_predictors.reset();
     m_check.reset();
     Object::DoDispose();
 }
@@ -310,32 +309,18 @@ CoordinationController::Install(Ptr<HighwayTraffic> traffic)
     NS_ABORT_MSG_IF(!error.empty(), "CoordinationController: " << error);
     m_traffic = traffic;
     traffic->SetDirectedBenefit(m_benefit);
-    const double dt = traffic->GetTimeStep().GetSeconds();
-    IntentV2xPredictor::Config vc;
-    vc.dPred = m_dPred;
-    vc.behind = m_behind;
-    vc.maxIntentAge = m_maxIntentAge.GetSeconds();
-    m_planner = std::make_unique<IntentV2xPredictor>(traffic->GetStepper(), vc);
-    m_planner->SetAgeObserver([this](double age) { m_stats.AddIntentAge(age); });
-    switch (m_predictor)
-    {
-    case BASELINE:
-        m_predictorObj = std::make_unique<ConstantSpeedPredictor>(dt, m_neighbours);
-        break;
-    case BASELINE_CA:
-        m_predictorObj =
-            std::make_unique<ConstantAccelerationPredictor>(m_historySamples, dt, m_neighbours);
-        break;
-    case INTENT: {
-        auto intent = std::make_unique<IntentPredictor>(traffic->GetStepper(), m_dPred, m_behind);
-        intent->SetEdgeMotion(m_windowEdge);
-        intent->SetRearMotion(m_windowRear);
-        m_predictorObj = std::move(intent);
-        break;
-    }
-    case INTENT_V2X:
-        break; // the planner is the predictor
-    }
+    PredictorSet::Config pc;
+    pc.kind = static_cast<PredictorSet::Kind>(m_predictor);
+    pc.timeStep = traffic->GetTimeStep().GetSeconds();
+    pc.neighbours = m_neighbours;
+    pc.historySamples = m_historySamples;
+    pc.dPred = m_dPred;
+    pc.behind = m_behind;
+    pc.edge = m_windowEdge;
+    pc.rear = m_windowRear;
+    pc.maxIntentAge = m_maxIntentAge.GetSeconds();
+    m_predictors = std::make_unique<PredictorSet>(traffic->GetStepper(), pc);
+    m_predictors->SetAgeObserver([this](double age) { m_stats.AddIntentAge(age); });
     TriggerCheck::Config mc;
     mc.checkInterval = m_checkInterval.GetSeconds();
     mc.horizon = m_horizon.GetSeconds();
@@ -381,10 +366,7 @@ CoordinationController::SetEquipped(const std::vector<uint8_t>& equipped)
                                                             << m_traffic->GetNVehicles()
                                                             << " vehicles");
     m_equipped = equipped;
-    if (auto* intent = dynamic_cast<IntentPredictor*>(m_predictorObj.get()))
-    {
-        intent->SetEquipped(m_equipped.empty() ? nullptr : &m_equipped);
-    }
+    m_predictors->SetEquipped(m_equipped.empty() ? nullptr : &m_equipped);
 }
 
 Ptr<MscmApplication>
@@ -396,34 +378,20 @@ CoordinationController::GetApplication(uint32_t id) const
 IntentV2xPredictor&
 CoordinationController::GetPlannerFor(const VehiclePerception& perception)
 {
-    m_planner->SetStore(&perception.GetIntents());
-    if (m_planner->GetConfig().sensorRange != perception.GetSensorRange())
-    {
-        IntentV2xPredictor::Config c = m_planner->GetConfig();
-        c.sensorRange = perception.GetSensorRange();
-        m_planner->SetConfig(c);
-    }
-    return *m_planner;
+    return m_predictors->PlannerFor(perception.GetIntents(), perception.GetSensorRange());
 }
 
 TrajectoryPredictor&
 CoordinationController::GetPredictorFor(const VehiclePerception& perception)
 {
-    if (m_predictor == INTENT_V2X)
-    {
-        return GetPlannerFor(perception);
-    }
-    return *m_predictorObj;
+    return m_predictors->For(perception.GetIntents(), perception.GetSensorRange());
 }
 
 void
 CoordinationController::OnStep(Ptr<const HighwayTraffic> traffic)
 {
     const TrafficState& world = m_traffic->GetState();
-    if (m_predictorObj)
-    {
-        m_predictorObj->Observe(world);
-    }
+    m_predictors->Observe(world);
     // Every vehicle in identifier order: timers and execution checks first (so that every
     // coordination that ended at this step has ended before anyone checks the separation),
     // then the trigger checks, then the Intents.
@@ -509,11 +477,7 @@ CoordinationController::GetCounters() const
 std::string
 CoordinationController::GetPredictorName() const
 {
-    if (m_predictor == INTENT_V2X)
-    {
-        return m_planner ? m_planner->GetName() : "";
-    }
-    return m_predictorObj ? m_predictorObj->GetName() : "";
+    return m_predictors ? m_predictors->GetName() : "";
 }
 
 double

@@ -15,6 +15,7 @@
 #include "ns3/mscm-statistics.h"
 #include "ns3/nstime.h"
 #include "ns3/object.h"
+#include "ns3/predictor-set.h"
 #include "ns3/traced-callback.h"
 #include "ns3/trajectory-predictor.h"
 
@@ -238,16 +239,15 @@ class CoordinationController : public Object
     /// \brief After every traffic step.
     void OnStep(Ptr<const HighwayTraffic> traffic);
 
-    Ptr<HighwayTraffic> m_traffic;                       //!< the traffic
-    std::unique_ptr<TrajectoryPredictor> m_predictorObj; //!< the predictor
-    std::unique_ptr<IntentV2xPredictor> m_planner;       //!< planned trajectories (and v2x)
-    std::unique_ptr<TriggerCheck> m_check;               //!< shared trigger check
-    std::vector<Ptr<MscmApplication>> m_apps;            //!< by vehicle identifier
-    std::vector<CoordinationRecord> m_records;           //!< ended coordinations
-    std::vector<uint32_t> m_activeHosts;                 //!< HVs of active coordinations
-    std::vector<uint8_t> m_equipped;                     //!< by identifier (empty: all)
-    std::vector<CoordinationRecord> m_activeRecords;     //!< their records at the start
-    MscmStatistics m_stats;                              //!< message counters
+    Ptr<HighwayTraffic> m_traffic;                   //!< the traffic
+    std::unique_ptr<PredictorSet> m_predictors;      //!< the run's predictors
+    std::unique_ptr<TriggerCheck> m_check;           //!< shared trigger check
+    std::vector<Ptr<MscmApplication>> m_apps;        //!< by vehicle identifier
+    std::vector<CoordinationRecord> m_records;       //!< ended coordinations
+    std::vector<uint32_t> m_activeHosts;             //!< HVs of active coordinations
+    std::vector<uint8_t> m_equipped;                 //!< by identifier (empty: all)
+    std::vector<CoordinationRecord> m_activeRecords; //!< their records at the start
+    MscmStatistics m_stats;                          //!< message counters
 
     Predictor m_predictor;         //!< predictor
     double m_dPred;                //!< window ahead [m]
