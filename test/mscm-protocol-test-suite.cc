@@ -55,6 +55,24 @@ Deafen(CoordinationScenario& w, uint32_t id)
     Phy(w, id)->SetPostReceptionErrorModel(em);
 }
 
+/**
+ * \brief Vehicle 0's driver brakes again and again, each time unforeseeably: -3 m/s^2 for
+ * 0.3 s every 0.6 s from 3 s to 9.5 s.
+ * \param traffic the traffic
+ */
+void
+BrakeAgainAndAgain(Ptr<HighwayTraffic> traffic)
+{
+    for (double t = 3.0; t < 9.5; t += 0.6)
+    {
+        Simulator::Schedule(Seconds(t), [traffic, t]() {
+            traffic->GetControlState().ImposeProfile(
+                0,
+                AccelerationProfile::DecelerateThenHold(t, -3.0, 0.3, t + 0.6));
+        });
+    }
+}
+
 /// Counts messages by sender and type through the applications' Tx trace.
 struct TxLog
 {
@@ -465,15 +483,7 @@ class MscmIntentTestCase : public TestCase
             w.Build("ideal");
             TxLog log;
             log.Connect(w);
-            Ptr<HighwayTraffic> traffic = w.traffic;
-            for (double t = 3.0; t < 9.5; t += 0.6)
-            {
-                Simulator::Schedule(Seconds(t), [traffic, t]() {
-                    traffic->GetControlState().ImposeProfile(
-                        0,
-                        AccelerationProfile::DecelerateThenHold(t, -3.0, 0.3, t + 0.6));
-                });
-            }
+            BrakeAgainAndAgain(w.traffic);
             w.RunFor(10.05);
             size_t braking = 0;
             for (double t : log.intentTimes)
@@ -495,15 +505,7 @@ class MscmIntentTestCase : public TestCase
             w.Build("ideal");
             TxLog log;
             log.Connect(w);
-            Ptr<HighwayTraffic> traffic = w.traffic;
-            for (double t = 3.0; t < 9.5; t += 0.6)
-            {
-                Simulator::Schedule(Seconds(t), [traffic, t]() {
-                    traffic->GetControlState().ImposeProfile(
-                        0,
-                        AccelerationProfile::DecelerateThenHold(t, -3.0, 0.3, t + 0.6));
-                });
-            }
+            BrakeAgainAndAgain(w.traffic);
             w.RunFor(30.05);
             // The braking vehicle, 30 s: 30 x rate, give or take the first period's phase.
             NS_TEST_ASSERT_MSG_EQ_TOL(static_cast<double>(log.intentTimes.size()),
