@@ -756,8 +756,11 @@ main(int argc, char* argv[])
         std::cout << std::setprecision(2) << "intended - actual lane-change time [s]:";
         for (double q : {0.1, 0.25, 0.5, 0.75, 0.9})
         {
-            size_t k = std::min(offsets.size() - 1,
-                                static_cast<size_t>(std::floor(q * (offsets.size() - 1) + 0.5)));
+            // Nearest rank max(1, ceil(q n)), as the database's and the report's percentiles.
+            const auto rank = std::max<size_t>(
+                1,
+                static_cast<size_t>(std::ceil(q * static_cast<double>(offsets.size()) - 1e-9)));
+            const size_t k = std::min(offsets.size(), rank) - 1;
             std::cout << " p" << static_cast<int>(q * 100) << " " << offsets[k];
         }
         std::cout << "\n";
