@@ -29,6 +29,31 @@ NS_LOG_COMPONENT_DEFINE("MscmApplication");
 
 NS_OBJECT_ENSURE_REGISTERED(MscmApplication);
 
+namespace
+{
+
+/**
+ * \brief A periodic timer run after the traffic steps: whether it is due now and, if so, its
+ * next due time, one or more whole periods after this one (so that the due times keep their
+ * own grid and the average period is exact even when the steps do not divide it).
+ * \param due the due time [s], advanced when due
+ * \param period the period [s] (> 0)
+ * \param now current time [s]
+ * \return true if it was due
+ */
+bool
+TakeDue(double& due, double period, double now)
+{
+    if (now + 1e-9 < due)
+    {
+        return false;
+    }
+    due += period * std::max(1.0, std::ceil((now + 1e-9 - due) / period));
+    return true;
+}
+
+} // namespace
+
 TypeId
 MscmApplication::GetTypeId()
 {
@@ -393,12 +418,9 @@ MscmApplication::TrackIntent()
     const double now = Now();
     if (m_intentPolicy == INTENT_PERIODIC)
     {
-        if (now + 1e-9 >= m_nextIntentTime)
+        // Due times keep their grid, so the average rate is exactly 1 / IntentPeriod.
+        if (TakeDue(m_nextIntentTime, m_intentPeriod.GetSeconds(), now))
         {
-            // Due times keep their grid, so the average rate is exactly 1 / IntentPeriod.
-            const double period = m_intentPeriod.GetSeconds();
-            m_nextIntentTime +=
-                period * std::max(1.0, std::ceil((now + 1e-9 - m_nextIntentTime) / period));
             ComputePlan();
             SendIntent();
         }
@@ -428,12 +450,9 @@ MscmApplication::TrackIntent()
         return;
     }
     // What it now plans against what it announced, over the whole horizon.
-    if (m_planCheckInterval.IsStrictlyPositive() && now + 1e-9 >= m_nextPlanCheck)
+    if (m_planCheckInterval.IsStrictlyPositive() &&
+        TakeDue(m_nextPlanCheck, m_planCheckInterval.GetSeconds(), now))
     {
-        m_nextPlanCheck +=
-            m_planCheckInterval.GetSeconds() *
-            std::max(1.0,
-                     std::ceil((now + 1e-9 - m_nextPlanCheck) / m_planCheckInterval.GetSeconds()));
         ComputePlan();
         double maxDs;
         double maxDv;
