@@ -201,6 +201,26 @@ HighwayIntentParameters::AddTo(CommandLine& cmd)
                  "true");
 }
 
+bool
+HighwayIntentParameters::ParseFlag(const Text& t, bool& flag)
+{
+    if (!t.given)
+    {
+        return true;
+    }
+    if (t.text.empty() || t.text == "true" || t.text == "1")
+    {
+        flag = true;
+        return true;
+    }
+    if (t.text == "false" || t.text == "0")
+    {
+        flag = false;
+        return true;
+    }
+    return false;
+}
+
 std::string
 HighwayIntentParameters::Check()
 {
@@ -212,37 +232,13 @@ HighwayIntentParameters::Check()
             return "--" + name + "=" + t.text + ": not a number";
         }
     }
-    const Text& q = m_text["quiet"];
-    if (q.given)
+    if (!ParseFlag(m_text["quiet"], quiet))
     {
-        if (q.text.empty() || q.text == "true" || q.text == "1")
-        {
-            quiet = true;
-        }
-        else if (q.text == "false" || q.text == "0")
-        {
-            quiet = false;
-        }
-        else
-        {
-            return "--quiet=" + q.text + ": use --quiet, --quiet=true or --quiet=false";
-        }
+        return "--quiet=" + m_text["quiet"].text + ": use --quiet, --quiet=true or --quiet=false";
     }
-    const Text& cm = m_text["channelMetrics"];
-    if (cm.given)
+    if (!ParseFlag(m_text["channelMetrics"], channelMetrics))
     {
-        if (cm.text.empty() || cm.text == "true" || cm.text == "1")
-        {
-            channelMetrics = true;
-        }
-        else if (cm.text == "false" || cm.text == "0")
-        {
-            channelMetrics = false;
-        }
-        else
-        {
-            return "--channelMetrics=" + cm.text + ": use true or false";
-        }
+        return "--channelMetrics=" + m_text["channelMetrics"].text + ": use true or false";
     }
     if (scenario != "no-obstacle" && scenario != "obstacle")
     {

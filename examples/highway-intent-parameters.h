@@ -88,6 +88,14 @@ class HighwayIntentParameters
         std::string text;   //!< its value
     };
 
+    /**
+     * \brief A boolean option as given: nothing, "true" or "1" set it, "false" or "0" clear it.
+     * \param t the option's text
+     * \param flag set or cleared (unchanged if the option was not given)
+     * \return false if the text is none of those
+     */
+    static bool ParseFlag(const Text& t, bool& flag);
+
     /// \brief CommandLine callback: keeps the text. \param t where \param v the text
     /// \return true (checked later, with a clear message)
     static bool Store(Text* t, std::string v);
