@@ -443,6 +443,12 @@ ChannelMetrics::SetStations(const std::vector<uint32_t>& nodes)
     }
 }
 
+uint32_t
+ChannelMetrics::GetStationCount() const
+{
+    return m_stations.empty() ? m_nodes : static_cast<uint32_t>(m_stations.size());
+}
+
 std::vector<double>
 ChannelMetrics::ReportedBusyRatios() const
 {
@@ -552,7 +558,7 @@ ChannelMetrics::GetRows() const
                             n ? static_cast<double>(k) / n : none});
         }
     }
-    const uint64_t stations = m_stations.empty() ? m_nodes : m_stations.size();
+    const uint64_t stations = GetStationCount();
     rows.push_back({"cbr_mean", none, none, stations, GetBusyRatioMean()});
     for (auto [name, q] : {std::pair<const char*, double>{"cbr_p5", 0.05},
                            std::pair<const char*, double>{"cbr_p50", 0.5},
@@ -608,8 +614,7 @@ ChannelMetrics::PrintSummary(std::ostream& os, const std::string& radio) const
     }
     os << "\n  channel busy ratio mean " << GetBusyRatioMean() << " (p5 "
        << GetBusyRatioPercentile(0.05) << ", p50 " << GetBusyRatioPercentile(0.5) << ", p95 "
-       << GetBusyRatioPercentile(0.95) << ", " << (m_stations.empty() ? m_nodes : m_stations.size())
-       << " nodes)\n"
+       << GetBusyRatioPercentile(0.95) << ", " << GetStationCount() << " nodes)\n"
        << std::setprecision(1) << "  MAC access delay [us] mean " << m_accessDelay.GetMean() * 1e6
        << ", p50 " << m_accessDelay.GetPercentile(0.5) * 1e6 << ", p95 "
        << m_accessDelay.GetPercentile(0.95) * 1e6 << " (" << m_accessDelay.GetCount()

@@ -116,6 +116,9 @@ class ChannelMetrics : public Object
      */
     void SetStations(const std::vector<uint32_t>& nodes);
 
+    /// \return the nodes the busy ratio is reported over (SetStations, else GetNodeCount)
+    uint32_t GetStationCount() const;
+
     /**
      * \brief A frame was handed to the MAC queue.
      * \param node the sending node
