@@ -1,4 +1,5 @@
 # SPDX-License-Identifier: GPL-2.0-only
+# Copyright (c) 2026 The intent-sharing authors (see AUTHORS)
 #
 # The intent-sharing contributed module: highway traffic (IDM + MOBIL), trajectory prediction,
 # lane-change coordination triggers and the SAE J3186 MSCM protocol over 802.11p.

@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: GPL-2.0-only
+# Copyright (c) 2026 The intent-sharing authors (see AUTHORS)
 """./test.py at the root of the intent-sharing clone: builds the managed ns-3.37 tree when needed
 (the "default" profile: optimized -O2 code with asserts and logs on) and runs ns-3's test.py
 over this module's test suites only (--suite=intent-sharing-*: the tree also builds a few of

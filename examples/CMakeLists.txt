@@ -1,4 +1,5 @@
 # SPDX-License-Identifier: GPL-2.0-only
+# Copyright (c) 2026 The intent-sharing authors (see AUTHORS)
 build_lib_example(
   NAME highway-intent
   SOURCE_FILES highway-intent.cc

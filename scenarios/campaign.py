@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: GPL-2.0-only
+# Copyright (c) 2026 The intent-sharing authors (see AUTHORS)
 """Campaigns of highway-intent runs: a grid of options x seeds, run locally on N workers or as a
 SLURM job array, resumable, each run in its own directory writing its own outcome database, then
 merged into one database for scenarios/report.py.

@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: GPL-2.0-only
+# Copyright (c) 2026 The intent-sharing authors (see AUTHORS)
 """Reading and merging highway-intent outcome databases (the schema is in the manual, section
 "Outputs: the outcome database"). Standard library only.
 

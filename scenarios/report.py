@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: GPL-2.0-only
+# Copyright (c) 2026 The intent-sharing authors (see AUTHORS)
 """The study's tables and plots from a (merged) outcome database.
 
   scenarios/report.py DB [--out DIR] [--no-plots]

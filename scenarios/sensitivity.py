@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: GPL-2.0-only
+# Copyright (c) 2026 The intent-sharing authors (see AUTHORS)
 """Sensitivity of the headline figures to the choices the study leaves unstated.
 
 For each variant (a set of highway-intent options on top of the defaults), each density and

@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: GPL-2.0-only
+# Copyright (c) 2026 The intent-sharing authors (see AUTHORS)
 """Speed benchmarks of the full study run over 802.11p, on one core each.
 
   scenarios/speed-benchmark.py rtf       # 1. real-time factor, 5 km, d25, per predictor, per

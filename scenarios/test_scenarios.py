@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: GPL-2.0-only
+# Copyright (c) 2026 The intent-sharing authors (see AUTHORS)
 """Tests of the campaign, merge and report scripts on small hand-made databases (no simulator).
 Run by the root ./test.py; alone: python3 -m unittest discover -s scenarios -p 'test_*.py' -v
 """

@@ -1,5 +1,6 @@
 /*
  * SPDX-License-Identifier: GPL-2.0-only
+ * Copyright (c) 2026 The intent-sharing authors (see AUTHORS)
  */
 
 #include "ns3/constant-speed-predictor.h"

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-2.0-only
+# Copyright (c) 2026 The intent-sharing authors (see AUTHORS)
 #
 # Sets up the managed ns-3.37 tree that the root `./ns3` and `./test.py` forward to:
 # Debian packages (the build's, and numpy, scipy and matplotlib for scenarios/report.py), the

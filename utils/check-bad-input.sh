@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-2.0-only
+# Copyright (c) 2026 The intent-sharing authors (see AUTHORS)
 #
 # Checks that highway-intent (and radio-benchmark, for its radio options) refuses bad input with a message and exit status 1 (not an abort,
 # not a silent default) before anything is simulated or written, leaving an existing database

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-2.0-only
+# Copyright (c) 2026 The intent-sharing authors (see AUTHORS)
 #
 # Checks that the module also works the ordinary ns-3 way: a fresh ns-3.37 tree (from the
 # cached, verified tarball) with this repository copied in as contrib/intent-sharing, configured

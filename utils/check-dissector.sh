@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-2.0-only
+# Copyright (c) 2026 The intent-sharing authors (see AUTHORS)
 #
 # Checks the Wireshark dissector utils/wireshark/mscm.lua for real: installs Debian's tshark
 # when missing, runs a short wave run of highway-intent with --pcap, decodes every frame the

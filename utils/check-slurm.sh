@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-2.0-only
+# Copyright (c) 2026 The intent-sharing authors (see AUTHORS)
 #
 # Proves the campaign's SLURM path for real: installs slurm-wlm and munge from Debian when
 # missing, starts a private one-node cluster (own munge key and socket, own ports, state in a

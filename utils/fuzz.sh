@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-2.0-only
+# Copyright (c) 2026 The intent-sharing authors (see AUTHORS)
 #
 # Fuzzes the MSCM codec (model/messages/mscm-codec.cc) with libFuzzer, AddressSanitizer and UBSan,
 # without ns-3. Steps: install clang and the libFuzzer runtime from Debian if missing; build

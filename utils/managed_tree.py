@@ -1,4 +1,5 @@
 # SPDX-License-Identifier: GPL-2.0-only
+# Copyright (c) 2026 The intent-sharing authors (see AUTHORS)
 """Shared helpers of the root ./ns3 and ./test.py: where the managed ns-3.37 tree is and how to
 bring it up to date (utils/bootstrap.sh does the work)."""
 

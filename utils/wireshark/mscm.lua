@@ -1,4 +1,5 @@
 -- SPDX-License-Identifier: GPL-2.0-only
+-- Copyright (c) 2026 The intent-sharing authors (see AUTHORS)
 --
 -- Wireshark dissector for the MSCM frames of the ns-3 module intent-sharing (SAE J3186
 -- Maneuver Sharing and Coordination Messages in the byte layout of
