@@ -153,6 +153,13 @@ MscmApplication::GetTypeId()
                           TimeValue(MilliSeconds(200)),
                           MakeTimeAccessor(&MscmApplication::m_planCheckInterval),
                           MakeTimeChecker(Seconds(0)))
+            .AddAttribute("PlanAhead",
+                          "The plan's window (an approximation of the forecast, for speed): "
+                          "at most this many known vehicles ahead of the ego in each lane, the "
+                          "nearest (0: the whole prediction window, as the trigger's forecast)",
+                          UintegerValue(0),
+                          MakeUintegerAccessor(&MscmApplication::m_planAhead),
+                          MakeUintegerChecker<uint32_t>())
             .AddAttribute("IntentPointInterval",
                           "Time between two points of the trajectory an Intent carries",
                           TimeValue(MilliSeconds(500)),
@@ -475,7 +482,8 @@ MscmApplication::ComputePlan()
                  m_vehicle,
                  m_intentHorizon.GetSeconds(),
                  m_intentPointInterval.GetSeconds(),
-                 m_plan);
+                 m_plan,
+                 m_planAhead);
 }
 
 void

@@ -239,6 +239,7 @@ class MscmApplication : public Application, private MscmAgent::Actions
     double m_intentPosition;       //!< tracking threshold on position [m]
     double m_intentSpeed;          //!< tracking threshold on speed [m/s]
     Time m_planCheckInterval;      //!< plan-versus-Intent comparison period
+    uint32_t m_planAhead;          //!< plan window: vehicles kept ahead per lane (0: all)
     double m_nextPlanCheck = 0.0;  //!< next comparison [s]
     Time m_intentPointInterval;    //!< time between trajectory points
     Time m_intentHorizon;          //!< length of the planned trajectory

@@ -204,6 +204,47 @@ IntentV2xPredictor::Select(const TrafficState& world, uint32_t ego)
 }
 
 void
+IntentV2xPredictor::KeepNearestAhead(uint32_t ahead, uint32_t lanes)
+{
+    m_order.clear();
+    for (uint32_t k = 0; k < m_candidates.size(); ++k)
+    {
+        const Candidate& c = m_candidates[k];
+        if (c.keep && c.d > 0.0 && c.lane < lanes)
+        {
+            m_order.push_back(k);
+        }
+    }
+    std::sort(m_order.begin(), m_order.end(), [this](uint32_t x, uint32_t y) {
+        const Candidate& a = m_candidates[x];
+        const Candidate& b = m_candidates[y];
+        if (a.lane != b.lane)
+        {
+            return a.lane < b.lane;
+        }
+        if (a.d != b.d)
+        {
+            return a.d < b.d;
+        }
+        return a.id < b.id;
+    });
+    uint32_t rank = 0;
+    for (size_t r = 0; r < m_order.size(); ++r)
+    {
+        Candidate& c = m_candidates[m_order[r]];
+        if (r > 0 && m_candidates[m_order[r - 1]].lane != c.lane)
+        {
+            rank = 0;
+        }
+        if (rank >= ahead)
+        {
+            c.keep = false;
+        }
+        ++rank;
+    }
+}
+
+void
 IntentV2xPredictor::Tabulate(uint64_t step0, uint32_t steps)
 {
     // Intent by Intent, step by step: each Intent's table is read in order, so the memory
@@ -316,7 +357,8 @@ IntentV2xPredictor::Forecast(const TrafficState& world,
                              uint32_t ego,
                              double horizon,
                              PredictedScene& scene,
-                             bool egoOnly)
+                             bool egoOnly,
+                             uint32_t ahead)
 {
     // Same settings as the traffic now (a controller may have changed them since).
     m_stepper.SetConfig(m_source->GetConfig());
@@ -326,6 +368,10 @@ IntentV2xPredictor::Forecast(const TrafficState& world,
     const uint32_t egoId = world.GetId(ego);
     const auto& types = world.GetTypes();
     Select(world, ego);
+    if (ahead > 0)
+    {
+        KeepNearestAhead(ahead, road.GetLanesPerDirection());
+    }
 
     // The ego as it knows itself (copied: parameters, phase, profile, directed lane, clock),
     // then the others in identifier order with their class's default parameters.
@@ -449,10 +495,11 @@ IntentV2xPredictor::Plan(const TrafficState& world,
                          uint32_t ego,
                          double horizon,
                          double pointInterval,
-                         std::vector<MscmTrajectoryPoint>& out)
+                         std::vector<MscmTrajectoryPoint>& out,
+                         uint32_t ahead)
 {
     // The same forecast, recording the ego's trajectory alone (the only one sampled).
-    Forecast(world, ego, horizon, m_planScene, true);
+    Forecast(world, ego, horizon, m_planScene, true, ahead);
     SampleEgo(m_planScene, horizon, pointInterval, out);
 }
 

@@ -126,12 +126,15 @@ class IntentV2xPredictor : public TrajectoryPredictor
      * \param out the points at now, now + pointInterval, ... up to now + horizon (cleared
      * first): times on the state's clock, positions unwrapped (continuous across the seam,
      * the first in [0, L))
+     * \param ahead the plan's approximation: at most this many vehicles of the window kept
+     * ahead of the ego in each lane, the nearest (0: the whole window, as Predict)
      */
     void Plan(const TrafficState& world,
               uint32_t ego,
               double horizon,
               double pointInterval,
-              std::vector<MscmTrajectoryPoint>& out);
+              std::vector<MscmTrajectoryPoint>& out,
+              uint32_t ahead = 0);
 
     /**
      * \brief Samples the ego's trajectory of a scene as Intent points (Plan without a new
@@ -186,18 +189,28 @@ class IntentV2xPredictor : public TrajectoryPredictor
     void Select(const TrafficState& world, uint32_t ego);
 
     /**
+     * \brief Keeps, of the selected candidates ahead of the ego, the `ahead` nearest in each
+     * lane (distance, then identifier).
+     * \param ahead how many per lane (> 0)
+     * \param lanes lanes per direction
+     */
+    void KeepNearestAhead(uint32_t ahead, uint32_t lanes);
+
+    /**
      * \brief Predict(), recording every window vehicle or the ego alone.
      * \param world the traffic state now
      * \param ego the ego's index in world
      * \param horizon how far ahead [s]
      * \param scene the scene to fill
      * \param egoOnly record the ego's trajectory only (Plan)
+     * \param ahead as Plan's (0: the whole window)
      */
     void Forecast(const TrafficState& world,
                   uint32_t ego,
                   double horizon,
                   PredictedScene& scene,
-                  bool egoOnly);
+                  bool egoOnly,
+                  uint32_t ahead = 0);
 
     /// Where a heard vehicle's Intent puts it at one step (anchoring offsets applied).
     struct Snap
