@@ -4,6 +4,8 @@ build_lib_example(
   NAME highway-intent
   SOURCE_FILES highway-intent.cc
                highway-intent-parameters.cc
+               highway-intent-scenario.cc
+               highway-intent-results.cc
   LIBRARIES_TO_LINK ${libintent-sharing}
                     ${libcore}
 )
