@@ -49,6 +49,7 @@ set(intent_sharing_sources
     model/coordination/trigger-check.cc
     model/coordination/mscm-agent.cc
     model/coordination/coordination-controller.cc
+    model/coordination/mscm-fleet.cc
     model/messages/mscm-message.cc
     model/messages/mscm-statistics.cc
     model/coordination/mscm-application.cc
@@ -113,6 +114,7 @@ set(intent_sharing_headers
     model/coordination/trigger-check.h
     model/coordination/mscm-agent.h
     model/coordination/coordination-controller.h
+    model/coordination/mscm-fleet.h
     model/messages/mscm-message.h
     model/messages/mscm-codec.h
     model/messages/mscm-header.h

@@ -175,7 +175,7 @@ HighwayIntentResults::Collect()
         }
     }
     std::sort(m_offsets.begin(), m_offsets.end());
-    for (const CoordinationRecord& r : coordination->GetActive())
+    for (const CoordinationRecord& r : mscm.GetFleet()->GetActive())
     {
         if (r.triggerTime + 1e-9 >= m_p.warmup)
         {
@@ -306,7 +306,7 @@ HighwayIntentResults::PrintTraffic(std::ostream& os) const
 void
 HighwayIntentResults::PrintSettings(std::ostream& os) const
 {
-    os << "predictor " << m_scenario.GetController()->GetPredictorName() << ", benefit "
+    os << "predictor " << m_scenario.GetMscm().GetFleet()->GetPredictorName() << ", benefit "
        << m_p.benefit << ", directions " << m_p.directions << ", dPred " << m_p.dPred
        << " m, channel " << m_p.channel << "\n";
     if (m_p.channel != "wave")

@@ -139,17 +139,24 @@ MscmHelper::InstallRadio(Ptr<CoordinationController> controller, NodeContainer v
     }
 }
 
-void
-MscmHelper::DrawEquipped(const TrafficState& st)
+const std::vector<uint8_t>&
+MscmHelper::GetEquipped() const
 {
-    m_equipped.clear();
+    static const std::vector<uint8_t> all;
+    return m_fleet ? m_fleet->GetEquipped() : all;
+}
+
+std::vector<uint8_t>
+MscmHelper::DrawEquipped(const TrafficState& st) const
+{
+    std::vector<uint8_t> equipped;
     if (m_carShare >= 1.0 && m_truckShare >= 1.0)
     {
-        return; // every vehicle: nothing drawn
+        return equipped; // every vehicle: nothing drawn
     }
     Ptr<UniformRandomVariable> u = CreateObject<UniformRandomVariable>();
     u->SetStream(m_equipmentStream);
-    m_equipped.assign(st.GetN(), 0);
+    equipped.assign(st.GetN(), 0);
     for (uint32_t id = 0; id < st.GetN(); ++id)
     {
         const VehicleParams& p = st.GetParams(st.IndexOf(id));
@@ -158,8 +165,9 @@ MscmHelper::DrawEquipped(const TrafficState& st)
             continue;
         }
         const double share = p.vehicleClass == VehicleParams::TRUCK ? m_truckShare : m_carShare;
-        m_equipped[id] = u->GetValue() < share ? 1 : 0;
+        equipped[id] = u->GetValue() < share ? 1 : 0;
     }
+    return equipped;
 }
 
 ApplicationContainer
@@ -175,8 +183,9 @@ MscmHelper::Install(Ptr<CoordinationController> controller, NodeContainer vehicl
     m_deviceOf.clear();
     m_ideal = nullptr;
     Ptr<HighwayTraffic> traffic = controller->GetTraffic();
-    DrawEquipped(traffic->GetState());
-    controller->SetEquipped(m_equipped);
+    m_fleet = CreateObject<MscmFleet>();
+    m_fleet->Install(controller);
+    m_fleet->SetEquipped(DrawEquipped(traffic->GetState()));
     m_decoder = CreateObject<MscmDecoder>();
     m_decoder->SetRoad(traffic->GetRoad(),
                        traffic->GetState().GetTypes(),
@@ -204,6 +213,7 @@ MscmHelper::Install(Ptr<CoordinationController> controller, NodeContainer vehicl
         Ptr<MscmApplication> app = m_appFactory.Create<MscmApplication>();
         vehicles.Get(id)->AddApplication(app);
         app->Setup(controller,
+                   m_fleet,
                    id,
                    CreateTransport(id),
                    m_perceptionFactory.Create<VehiclePerception>());

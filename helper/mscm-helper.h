@@ -11,6 +11,7 @@
 #include "ns3/highway-wifi-helper.h"
 #include "ns3/ideal-mscm-channel.h"
 #include "ns3/mscm-decoder.h"
+#include "ns3/mscm-fleet.h"
 #include "ns3/mscm-transport.h"
 #include "ns3/net-device-container.h"
 #include "ns3/node-container.h"
@@ -27,8 +28,8 @@ namespace ns3
  * \brief Puts the MSCM service on the vehicles of a highway in one call: the channel (ideal,
  * or IEEE 802.11p through ns-3's wave module), one MscmTransport per vehicle on it
  * (IdealMscmTransport or NetDeviceMscmTransport: the only place that chooses), one
- * MscmApplication per vehicle holding its transport, and their registration with the run's
- * CoordinationController.
+ * MscmApplication per vehicle holding its transport, and the MscmFleet that registers them
+ * and runs them after every traffic step on the run's CoordinationController.
  *
  * \code
  *   Ptr<CoordinationController> c = CreateObject<CoordinationController>();
@@ -131,10 +132,7 @@ class MscmHelper
      * \return by vehicle identifier, 1 if the last Install equipped it (empty if every
      * vehicle is: both shares 1); obstacles are 0 once anything is drawn
      */
-    const std::vector<uint8_t>& GetEquipped() const
-    {
-        return m_equipped;
-    }
+    const std::vector<uint8_t>& GetEquipped() const;
 
     /**
      * \param id vehicle identifier
@@ -142,7 +140,8 @@ class MscmHelper
      */
     bool IsEquipped(uint32_t id) const
     {
-        return m_equipped.empty() || (id < m_equipped.size() && m_equipped[id]);
+        const std::vector<uint8_t>& equipped = GetEquipped();
+        return equipped.empty() || (id < equipped.size() && equipped[id]);
     }
 
     /**
@@ -164,8 +163,9 @@ class MscmHelper
     std::string CheckConfiguration(Time step) const;
 
     /**
-     * \brief Installs the channel and one application per equipped vehicle (node i is
-     * vehicle i; SetPenetration), and tells the controller which vehicles are equipped.
+     * \brief Installs the channel, the fleet (GetFleet) and one application per equipped
+     * vehicle (node i is vehicle i; SetPenetration), and tells the fleet which vehicles are
+     * equipped.
      * Obstacles do not communicate (their nodes keep a radio device on 802.11p, which never
      * transmits); unequipped vehicles have no radio device at all.
      * \param controller the run's controller, already installed on the traffic
@@ -191,6 +191,12 @@ class MscmHelper
         return m_devices;
     }
 
+    /// \return the equipped vehicles of the last Install (null before Install)
+    Ptr<MscmFleet> GetFleet() const
+    {
+        return m_fleet;
+    }
+
     /// \return the ideal channel of the last Install (null on 802.11p)
     Ptr<IdealMscmChannel> GetIdealChannel() const
     {
@@ -210,10 +216,11 @@ class MscmHelper
     void InstallRadio(Ptr<CoordinationController> controller, NodeContainer vehicles);
 
     /**
-     * \brief Draws which vehicles are equipped (SetPenetration) into m_equipped.
+     * \brief Draws which vehicles are equipped (SetPenetration).
      * \param st the traffic's state
+     * \return by identifier, 1 if equipped (empty: all)
      */
-    void DrawEquipped(const TrafficState& st);
+    std::vector<uint8_t> DrawEquipped(const TrafficState& st) const;
 
     /**
      * \param id vehicle identifier
@@ -235,7 +242,7 @@ class MscmHelper
     double m_carShare = 1.0;                //!< equipped share of the cars
     double m_truckShare = 1.0;              //!< equipped share of the trucks
     int64_t m_equipmentStream = 999;        //!< stream of the equipment draw
-    std::vector<uint8_t> m_equipped;        //!< by identifier (empty: all)
+    Ptr<MscmFleet> m_fleet;                 //!< the equipped vehicles
     Ptr<IdealMscmChannel> m_ideal;          //!< ideal channel
 };
 

@@ -251,7 +251,7 @@ class CoordinationExclusionTestCase : public TestCase
             {
                 w.RunFor(0.1);
                 std::set<uint32_t> rvs;
-                for (const CoordinationRecord& a : w.controller->GetActive())
+                for (const CoordinationRecord& a : w.mscm.GetFleet()->GetActive())
                 {
                     if (a.outcome == CoordinationRecord::EXECUTING)
                     {
@@ -337,7 +337,7 @@ class CoordinationLongRunTestCase : public TestCase
                         (r.targetLane == st.GetLane(hv) + 1 || r.targetLane + 1 == st.GetLane(hv));
         const RoadGeometry& road = st.GetRoad();
         double x = road.X(st.GetDirection(hv), st.GetPosition(hv));
-        for (const CoordinationRecord& a : m_controller->GetActive())
+        for (const CoordinationRecord& a : m_fleet->GetActive())
         {
             if (a.id == r.id)
             {
@@ -395,6 +395,7 @@ class CoordinationLongRunTestCase : public TestCase
         // The metric below is the oracle rule's guarantee (heard mode only knows what it heard).
         mscm.SetPerceptionAttribute("SeparationMode", StringValue("oracle"));
         mscm.AssignStreams(mscm.Install(m_controller, nodes), 0);
+        m_fleet = mscm.GetFleet();
         m_controller->TraceConnectWithoutContext(
             "CoordinationStarted",
             MakeCallback(&CoordinationLongRunTestCase::Started, this));
@@ -406,12 +407,14 @@ class CoordinationLongRunTestCase : public TestCase
         Simulator::Run();
         Simulator::Destroy();
         m_controller = nullptr;
+        m_fleet = nullptr;
         m_traffic = nullptr;
     }
 
     double m_seconds;                         //!< simulated time
     Ptr<HighwayTraffic> m_traffic;            //!< traffic
     Ptr<CoordinationController> m_controller; //!< controller
+    Ptr<MscmFleet> m_fleet;                   //!< the equipped vehicles
     uint32_t m_started = 0;                   //!< started
     uint32_t m_ended = 0;                     //!< ended
     bool m_rvAdjacent = true;                 //!< property 1
@@ -509,7 +512,7 @@ class CoordinationServiceTestCase : public TestCase
             {
                 NS_TEST_ASSERT_MSG_EQ(w.ended[0].reason, CoordinationRecord::STOPPED, "stopped");
             }
-            NS_TEST_ASSERT_MSG_EQ(w.controller->GetActive().empty(), true, "none active");
+            NS_TEST_ASSERT_MSG_EQ(w.mscm.GetFleet()->GetActive().empty(), true, "none active");
         }
         // RequestInterval 50 ms with a 100 ms traffic step: refused, or 20 Requests in the
         // 1 s negotiation of an RV that hears nothing.

@@ -285,7 +285,7 @@ class MscmAdversityTestCase : public TestCase
                     Phy(w, k)->SetPostReceptionErrorModel(em);
                 }
                 w.RunFor(15.0);
-                NS_TEST_ASSERT_MSG_EQ(w.controller->GetActive().empty(), true, "all ended");
+                NS_TEST_ASSERT_MSG_EQ(w.mscm.GetFleet()->GetActive().empty(), true, "all ended");
                 NS_TEST_ASSERT_MSG_EQ(w.started.size(), w.ended.size(), "every outcome recorded");
                 for (const CoordinationRecord& r : w.ended)
                 {

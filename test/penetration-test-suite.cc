@@ -10,6 +10,7 @@
 #include "ns3/highway-traffic-helper.h"
 #include "ns3/intent-predictor.h"
 #include "ns3/lane-change-trigger.h"
+#include "ns3/mscm-application.h"
 #include "ns3/mscm-helper.h"
 #include "ns3/rng-seed-manager.h"
 #include "ns3/simulator.h"
@@ -105,7 +106,8 @@ struct Fleet
 /**
  * \ingroup intent-sharing-tests
  * \brief Who is equipped: the share within its binomial interval, nested fleets for one seed,
- * shares by class, and no application and no radio on an unequipped vehicle.
+ * shares by class, no application and no radio on an unequipped vehicle, and the fleet
+ * registering exactly the applications on the nodes.
  */
 class PenetrationDrawTestCase : public TestCase
 {
@@ -164,6 +166,11 @@ class PenetrationDrawTestCase : public TestCase
                 const uint32_t expected = e ? 1 : 0;
                 NS_TEST_ASSERT_MSG_EQ(node->GetNApplications(), expected, "applications " << id);
                 NS_TEST_ASSERT_MSG_EQ(static_cast<bool>(f.mscm.GetDevice(id)), e, "radio " << id);
+                // The fleet runs exactly the applications on the nodes, by vehicle identifier.
+                const Ptr<Application> app = e ? node->GetApplication(0) : nullptr;
+                NS_TEST_ASSERT_MSG_EQ(Ptr<Application>(f.mscm.GetFleet()->GetApplication(id)),
+                                      app,
+                                      "the fleet's application of vehicle " << id);
                 devices += e;
             }
             NS_TEST_ASSERT_MSG_EQ(f.mscm.GetDevices().GetN(), devices, "devices");
@@ -199,7 +206,7 @@ class PenetrationRunTestCase : public TestCase
             Simulator::Run();
             NS_TEST_ASSERT_MSG_EQ(f.apps.GetN(), 0, "no application");
             NS_TEST_ASSERT_MSG_EQ(f.controller->GetRecords().size(), 0, "no coordination");
-            NS_TEST_ASSERT_MSG_EQ(f.controller->GetActive().size(), 0, "none active");
+            NS_TEST_ASSERT_MSG_EQ(f.mscm.GetFleet()->GetActive().size(), 0, "none active");
             uint64_t sent = 0;
             for (const MscmStatistics::PerType& t : f.controller->GetMessageStatistics().types)
             {

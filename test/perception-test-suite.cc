@@ -106,7 +106,7 @@ class PoisonedWorldTestCase : public TestCase
         // The decisions taken on it: the trigger (baseline) and the HV's MOBIL check.
         auto decide = [](CoordinationScenario& w, Ptr<VehiclePerception> p) {
             TriggerCheck& check = w.controller->GetTriggerCheck();
-            TrajectoryPredictor& predictor = w.controller->GetPredictorFor(*p);
+            TrajectoryPredictor& predictor = w.mscm.GetFleet()->GetPredictorFor(*p);
             const LaneChangeTrigger::Decision d = check.Check(p->GetSensedView(),
                                                               p->GetSelfIndex(),
                                                               w.traffic->GetStepper(),

@@ -5,18 +5,10 @@
 
 #include "coordination-controller.h"
 
-#include "mscm-application.h"
-#include "vehicle-perception.h"
-
 #include "ns3/abort.h"
 #include "ns3/boolean.h"
-#include "ns3/constant-acceleration-predictor.h"
-#include "ns3/constant-speed-predictor.h"
 #include "ns3/double.h"
 #include "ns3/enum.h"
-#include "ns3/intent-predictor.h"
-#include "ns3/intent-store.h"
-#include "ns3/intent-v2x-predictor.h"
 #include "ns3/log.h"
 #include "ns3/uinteger.h"
 
@@ -207,8 +199,6 @@ void
 CoordinationController::DoDispose()
 {
     m_traffic = nullptr;
-    m_apps.clear();
-    m_predictors.reset();
     m_check.reset();
     Object::DoDispose();
 }
@@ -310,18 +300,6 @@ CoordinationController::Install(Ptr<HighwayTraffic> traffic)
     NS_ABORT_MSG_IF(!error.empty(), "CoordinationController: " << error);
     m_traffic = traffic;
     traffic->SetDirectedBenefit(m_benefit);
-    PredictorSet::Config pc;
-    pc.kind = static_cast<PredictorSet::Kind>(m_predictor);
-    pc.timeStep = traffic->GetTimeStep().GetSeconds();
-    pc.neighbours = m_neighbours;
-    pc.historySamples = m_historySamples;
-    pc.dPred = m_dPred;
-    pc.behind = m_behind;
-    pc.edge = m_windowEdge;
-    pc.rear = m_windowRear;
-    pc.maxIntentAge = m_maxIntentAge.GetSeconds();
-    m_predictors = std::make_unique<PredictorSet>(traffic->GetStepper(), pc);
-    m_predictors->SetAgeObserver([this](double age) { m_stats.AddIntentAge(age); });
     TriggerCheck::Config mc;
     mc.checkInterval = m_checkInterval.GetSeconds();
     mc.horizon = m_horizon.GetSeconds();
@@ -336,17 +314,23 @@ CoordinationController::Install(Ptr<HighwayTraffic> traffic)
                                                            m_laneChangeDuration.GetSeconds()),
                                              mc);
     ResetMessageStatistics();
-    m_apps.assign(traffic->GetNVehicles(), nullptr);
-    traffic->TraceConnectWithoutContext("Step",
-                                        MakeCallback(&CoordinationController::OnStep, this));
 }
 
-void
-CoordinationController::AddApplication(uint32_t id, Ptr<MscmApplication> app)
+PredictorSet::Config
+CoordinationController::GetPredictorConfig() const
 {
-    NS_ABORT_MSG_IF(!m_check, "CoordinationController::AddApplication before Install");
-    NS_ABORT_MSG_IF(id >= m_apps.size(), "CoordinationController: no vehicle " << id);
-    m_apps[id] = app;
+    NS_ABORT_MSG_IF(!m_traffic, "CoordinationController::GetPredictorConfig before Install");
+    PredictorSet::Config pc;
+    pc.kind = static_cast<PredictorSet::Kind>(m_predictor);
+    pc.timeStep = m_traffic->GetTimeStep().GetSeconds();
+    pc.neighbours = m_neighbours;
+    pc.historySamples = m_historySamples;
+    pc.dPred = m_dPred;
+    pc.behind = m_behind;
+    pc.edge = m_windowEdge;
+    pc.rear = m_windowRear;
+    pc.maxIntentAge = m_maxIntentAge.GetSeconds();
+    return pc;
 }
 
 void
@@ -359,77 +343,11 @@ CoordinationController::ResetMessageStatistics()
 }
 
 void
-CoordinationController::SetEquipped(const std::vector<uint8_t>& equipped)
-{
-    NS_ABORT_MSG_IF(!m_traffic, "CoordinationController::SetEquipped before Install");
-    NS_ABORT_MSG_IF(!equipped.empty() && equipped.size() != m_traffic->GetNVehicles(),
-                    "CoordinationController::SetEquipped: " << equipped.size() << " flags for "
-                                                            << m_traffic->GetNVehicles()
-                                                            << " vehicles");
-    m_equipped = equipped;
-    m_predictors->SetEquipped(m_equipped.empty() ? nullptr : &m_equipped);
-}
-
-Ptr<MscmApplication>
-CoordinationController::GetApplication(uint32_t id) const
-{
-    return id < m_apps.size() ? m_apps[id] : nullptr;
-}
-
-IntentV2xPredictor&
-CoordinationController::GetPlannerFor(const VehiclePerception& perception)
-{
-    return m_predictors->PlannerFor(perception.GetIntents(), perception.GetSensorRange());
-}
-
-TrajectoryPredictor&
-CoordinationController::GetPredictorFor(const VehiclePerception& perception)
-{
-    return m_predictors->For(perception.GetIntents(), perception.GetSensorRange());
-}
-
-void
-CoordinationController::OnStep(Ptr<const HighwayTraffic> traffic)
-{
-    const TrafficState& world = m_traffic->GetState();
-    m_predictors->Observe(world);
-    // Every vehicle in identifier order: timers and execution checks first (so that every
-    // coordination that ended at this step has ended before anyone checks the separation),
-    // then the trigger checks, then the Intents.
-    for (const Ptr<MscmApplication>& app : m_apps)
-    {
-        if (app)
-        {
-            app->Tick();
-        }
-    }
-    if (m_check->IsDue(world, m_traffic->GetStepper()))
-    {
-        for (const Ptr<MscmApplication>& app : m_apps)
-        {
-            if (app)
-            {
-                app->CheckTrigger();
-            }
-        }
-    }
-    for (const Ptr<MscmApplication>& app : m_apps)
-    {
-        if (app)
-        {
-            app->TrackIntent();
-        }
-    }
-}
-
-void
 CoordinationController::NotifyStarted(const CoordinationRecord& r)
 {
     NS_LOG_INFO("t=" << r.triggerTime << " coordination " << r.id << " HV " << r.hv << " RV "
                      << r.rv << " lane " << r.fromLane << " -> " << r.targetLane << " intended "
                      << r.intendedTime);
-    m_activeHosts.push_back(r.hv);
-    m_activeRecords.push_back(r);
     m_startedTrace(r);
 }
 
@@ -439,33 +357,12 @@ CoordinationController::NotifyEnded(const CoordinationRecord& r)
     NS_LOG_INFO("t=" << r.endTime << " coordination " << r.id << " "
                      << CoordinationRecord::OutcomeName(r.outcome) << " ("
                      << CoordinationRecord::ReasonName(r.reason) << ")");
-    for (size_t k = 0; k < m_activeRecords.size(); ++k)
-    {
-        if (m_activeRecords[k].id == r.id)
-        {
-            m_activeRecords.erase(m_activeRecords.begin() + k);
-            m_activeHosts.erase(m_activeHosts.begin() + k);
-            break;
-        }
-    }
     if (!std::isnan(r.responseTime))
     {
         m_stats.responseLatency.Add(r.responseTime - r.triggerTime);
     }
     m_records.push_back(r);
     m_endedTrace(r);
-}
-
-std::vector<CoordinationRecord>
-CoordinationController::GetActive() const
-{
-    std::vector<CoordinationRecord> out;
-    for (const CoordinationRecord& r : m_activeRecords)
-    {
-        const Ptr<MscmApplication>& app = r.hv < m_apps.size() ? m_apps[r.hv] : nullptr;
-        out.push_back(app ? app->GetAgent().GetHostRecord() : r);
-    }
-    return out;
 }
 
 const TriggerCheck::Counters&
@@ -475,50 +372,10 @@ CoordinationController::GetCounters() const
     return m_check ? m_check->GetCounters() : none;
 }
 
-std::string
-CoordinationController::GetPredictorName() const
-{
-    return m_predictors ? m_predictors->GetName() : "";
-}
-
 double
 CoordinationController::Distance(uint32_t a, uint32_t b) const
 {
     return m_traffic->GetDistance(a, b);
-}
-
-void
-CoordinationController::CountIntentAudience(uint32_t sender)
-{
-    const uint32_t bins = m_stats.intentsInRange.size();
-    if (bins == 0)
-    {
-        return;
-    }
-    const TrafficState& w = m_traffic->GetState();
-    const RoadGeometry& road = w.GetRoad();
-    const uint32_t i = w.IndexOf(sender);
-    const double xi = road.X(w.GetDirection(i), w.GetPosition(i));
-    const double yi = road.Y(w.GetDirection(i), w.GetLane(i));
-    const double range = bins * m_stats.distanceBin;
-    for (uint32_t j = 0; j < w.GetN(); ++j)
-    {
-        if (j == i || j >= m_apps.size() || !m_apps[j])
-        {
-            continue;
-        }
-        double dx = road.Signed(xi, road.X(w.GetDirection(j), w.GetPosition(j)));
-        if (std::abs(dx) >= range)
-        {
-            continue;
-        }
-        double dy = yi - road.Y(w.GetDirection(j), w.GetLane(j));
-        auto bin = static_cast<uint32_t>(std::sqrt(dx * dx + dy * dy) / m_stats.distanceBin);
-        if (bin < bins)
-        {
-            ++m_stats.intentsInRange[bin];
-        }
-    }
 }
 
 } // namespace ns3

@@ -27,23 +27,18 @@
 namespace ns3
 {
 
-class MscmApplication;
-class ReceivedIntent;
-class IntentStore;
-class IntentV2xPredictor;
-class VehiclePerception;
-
 /**
  * \ingroup intent-sharing
- * \brief What the vehicles of a highway share in a run: the traffic's clock, the predictor
- * and trigger code every vehicle runs on its own knowledge, the coordination records, the
- * message counters, and the simulator-wide view that only named options read.
+ * \brief The run-wide records and statistics of the coordinations on a highway, and the
+ * settings every vehicle's predictor and trigger share: the coordination records, the message
+ * counters, the trigger checks' counters (and the one TriggerCheck every vehicle runs in turn),
+ * the predictors' settings (GetPredictorConfig) and the traffic's clock.
  *
  * The coordinations themselves belong to the vehicles: each vehicle's MscmApplication runs
  * its own J3186 state machines (MscmAgent) and decides from its own state, its sensors and the
- * messages it received. After every traffic step the controller lets each vehicle, in
- * identifier order, run its timers, then (every CheckInterval) its trigger check, then its
- * Intent generation. What each vehicle knows of the others is its VehiclePerception's.
+ * messages it received; the MscmFleet of the equipped vehicles runs their timers, trigger
+ * checks (every CheckInterval) and Intents after every traffic step and holds the predictors
+ * they use. What each vehicle knows of the others is its VehiclePerception's.
  */
 class CoordinationController : public Object
 {
@@ -99,27 +94,11 @@ class CoordinationController : public Object
      */
     void Install(Ptr<HighwayTraffic> traffic);
 
-    /**
-     * \brief Registers the application of vehicle `id` (MscmHelper does this).
-     * \param id vehicle identifier
-     * \param app its application
-     */
-    void AddApplication(uint32_t id, Ptr<MscmApplication> app);
-
-    /**
-     * \param id vehicle identifier
-     * \return its application, or null (a vehicle without one: the obstacle)
-     */
-    Ptr<MscmApplication> GetApplication(uint32_t id) const;
-
     /// \return every coordination that ended so far, in order of their end
     const std::vector<CoordinationRecord>& GetRecords() const
     {
         return m_records;
     }
-
-    /// \return the coordinations still active (HV side), in order of their start
-    std::vector<CoordinationRecord> GetActive() const;
 
     /// \return check counters
     const TriggerCheck::Counters& GetCounters() const;
@@ -133,9 +112,6 @@ class CoordinationController : public Object
     /// \brief Sets the message counters to zero (e.g. at the end of a warm-up), keeping the
     /// distance bins of the Intent delivery counters.
     void ResetMessageStatistics();
-
-    /// \return the predictor's name
-    std::string GetPredictorName() const;
 
     /// \return the predictor
     Predictor GetPredictor() const
@@ -158,43 +134,17 @@ class CoordinationController : public Object
 
     // What the vehicles' applications use.
 
-    /// \return the shared trigger check
+    /// \return the trigger check every vehicle runs in turn (its counters are the run's)
     TriggerCheck& GetTriggerCheck()
     {
         return *m_check;
     }
 
     /**
-     * \param perception the ego's perception (its Intents, its sensor range)
-     * \return the predictor the ego uses, set up with what the ego knows
+     * \return the settings of the run's predictors (PredictorSet, which the MscmFleet
+     * builds), from the attributes and the traffic's step (after Install)
      */
-    TrajectoryPredictor& GetPredictorFor(const VehiclePerception& perception);
-
-    /**
-     * \param perception the vehicle's perception (its Intents, its sensor range)
-     * \return the intent-v2x planner the vehicle computes its own planned trajectory with
-     */
-    IntentV2xPredictor& GetPlannerFor(const VehiclePerception& perception);
-
-    /**
-     * \brief Which vehicles carry the MSCM service (MscmHelper sets it at Install, from its
-     * penetration rate). Unequipped vehicles send nothing and are neither HV nor RV; the
-     * `intent` predictor moves them as its window's edge (it has no plan of theirs).
-     * \param equipped by vehicle identifier, 1 if equipped (empty: every vehicle)
-     */
-    void SetEquipped(const std::vector<uint8_t>& equipped);
-
-    /// \return by vehicle identifier, 1 if equipped (empty: every vehicle)
-    const std::vector<uint8_t>& GetEquipped() const
-    {
-        return m_equipped;
-    }
-
-    /// \return the HVs of the active coordinations (what an oracle separation reads)
-    const std::vector<uint32_t>& GetActiveHosts() const
-    {
-        return m_activeHosts;
-    }
+    PredictorSet::Config GetPredictorConfig() const;
 
     /// \return intent-v2x: the age beyond which an Intent is not used [s]
     double GetMaxIntentAge() const
@@ -221,12 +171,6 @@ class CoordinationController : public Object
     }
 
     /**
-     * \brief Counts, for Intent delivery by distance, the vehicles around a sender.
-     * \param sender the sender's identifier
-     */
-    void CountIntentAudience(uint32_t sender);
-
-    /**
      * \param sender sender identifier
      * \param receiver receiver identifier
      * \return the distance between them now (minimum image along the road) [m]
@@ -237,18 +181,10 @@ class CoordinationController : public Object
     void DoDispose() override;
 
   private:
-    /// \brief After every traffic step.
-    void OnStep(Ptr<const HighwayTraffic> traffic);
-
-    Ptr<HighwayTraffic> m_traffic;                   //!< the traffic
-    std::unique_ptr<PredictorSet> m_predictors;      //!< the run's predictors
-    std::unique_ptr<TriggerCheck> m_check;           //!< shared trigger check
-    std::vector<Ptr<MscmApplication>> m_apps;        //!< by vehicle identifier
-    std::vector<CoordinationRecord> m_records;       //!< ended coordinations
-    std::vector<uint32_t> m_activeHosts;             //!< HVs of active coordinations
-    std::vector<uint8_t> m_equipped;                 //!< by identifier (empty: all)
-    std::vector<CoordinationRecord> m_activeRecords; //!< their records at the start
-    MscmStatistics m_stats;                          //!< message counters
+    Ptr<HighwayTraffic> m_traffic;             //!< the traffic
+    std::unique_ptr<TriggerCheck> m_check;     //!< shared trigger check
+    std::vector<CoordinationRecord> m_records; //!< ended coordinations
+    MscmStatistics m_stats;                    //!< message counters
 
     Predictor m_predictor;         //!< predictor
     double m_dPred;                //!< window ahead [m]

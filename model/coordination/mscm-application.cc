@@ -213,6 +213,7 @@ void
 MscmApplication::DoDispose()
 {
     m_controller = nullptr;
+    m_fleet = nullptr;
     m_traffic = nullptr;
     m_transport = nullptr;
     m_perception = nullptr;
@@ -254,6 +255,7 @@ MscmApplication::CheckConfiguration(Time step) const
 
 void
 MscmApplication::Setup(Ptr<CoordinationController> controller,
+                       Ptr<MscmFleet> fleet,
                        uint32_t vehicle,
                        Ptr<MscmTransport> transport,
                        Ptr<VehiclePerception> perception)
@@ -263,14 +265,16 @@ MscmApplication::Setup(Ptr<CoordinationController> controller,
     m_traffic = controller->GetTraffic();
     NS_ABORT_MSG_IF(!m_traffic,
                     "MscmApplication::Setup: install the controller on a traffic first");
+    NS_ABORT_MSG_IF(!fleet || fleet->GetController() != controller,
+                    "MscmApplication::Setup: install the fleet on this controller first");
+    m_fleet = fleet;
     m_vehicle = vehicle;
     NS_ABORT_MSG_IF(!transport, "MscmApplication::Setup: no transport");
     m_transport = transport;
     m_perception = perception ? perception : CreateObject<VehiclePerception>();
     m_perception->Setup(m_traffic, vehicle);
-    m_perception->SetActiveHosts(&controller->GetActiveHosts());
-    m_perception->SetEquipped(controller->GetEquipped().empty() ? nullptr
-                                                                : &controller->GetEquipped());
+    m_perception->SetActiveHosts(&fleet->GetActiveHosts());
+    m_perception->SetEquipped(fleet->GetEquipped().empty() ? nullptr : &fleet->GetEquipped());
     const std::string error = CheckConfiguration(m_traffic->GetTimeStep());
     NS_ABORT_MSG_IF(!error.empty(), "MscmApplication: " << error);
     const LaneChangeTrigger::Config& tc = controller->GetTriggerCheck().GetTrigger().GetConfig();
@@ -288,7 +292,7 @@ MscmApplication::Setup(Ptr<CoordinationController> controller,
     MscmAgent::Actions& actions = *this;
     m_agent = std::make_unique<MscmAgent>(vehicle, m_traffic->GetRoad(), c, actions);
     m_perception->SetAgent(m_agent.get());
-    controller->AddApplication(vehicle, this);
+    fleet->AddApplication(vehicle, this);
 }
 
 void
@@ -382,7 +386,7 @@ MscmApplication::CheckTrigger()
         check.CountSkipped();
         return;
     }
-    TrajectoryPredictor& predictor = m_controller->GetPredictorFor(*m_perception);
+    TrajectoryPredictor& predictor = m_fleet->GetPredictorFor(*m_perception);
     const LaneChangeTrigger::Decision& d = check.Check(m_perception->GetSensedView(),
                                                        m_perception->GetSelfIndex(),
                                                        m_traffic->GetStepper(),
@@ -406,6 +410,7 @@ MscmApplication::CheckTrigger()
     r.intendedTime = d.intendedTime;
     r.completionTime = d.completionTime;
     m_agent->Start(r, GetSelf(), now);
+    m_fleet->NotifyStarted(m_agent->GetHostRecord());
     m_controller->NotifyStarted(m_agent->GetHostRecord());
 }
 
@@ -470,7 +475,7 @@ MscmApplication::ComputePlan()
 {
     // Once per plan is often enough to forget what nobody may use any more.
     m_perception->GetIntents().Expire(Now(), m_controller->GetMaxIntentAge());
-    IntentV2xPredictor& planner = m_controller->GetPlannerFor(*m_perception);
+    IntentV2xPredictor& planner = m_fleet->GetPlannerFor(*m_perception);
     planner.Plan(m_traffic->GetState(),
                  m_vehicle,
                  m_intentHorizon.GetSeconds(),
@@ -504,7 +509,7 @@ MscmApplication::Send(const MscmMessage& m)
                       << MscmMessage::TypeName(m.type) << " (" << bytes << " B)");
     if (m.type == MscmMessage::INTENT)
     {
-        m_controller->CountIntentAudience(m_vehicle);
+        m_fleet->CountIntentAudience(m_vehicle);
         m_lastIntent = ReceivedIntent::Create(m,
                                               m_traffic->GetRoad(),
                                               m_traffic->GetState().GetTypes(),
@@ -602,6 +607,7 @@ void
 MscmApplication::Ended(const CoordinationRecord& record)
 {
     m_endedTrace(record);
+    m_fleet->NotifyEnded(record);
     m_controller->NotifyEnded(record);
 }
 

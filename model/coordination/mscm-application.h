@@ -8,6 +8,7 @@
 
 #include "coordination-controller.h"
 #include "mscm-agent.h"
+#include "mscm-fleet.h"
 #include "vehicle-perception.h"
 
 #include "ns3/application.h"
@@ -113,12 +114,15 @@ class MscmApplication : public Application, private MscmAgent::Actions
 
     /**
      * \brief Binds the application to its vehicle (before it starts).
-     * \param controller the run's controller (traffic, predictor, counters)
+     * \param controller the run's controller (traffic, trigger check, records, counters)
+     * \param fleet the equipped vehicles (their schedule, the predictors), installed on the
+     * controller; the application registers with it
      * \param vehicle the vehicle identifier
      * \param transport the vehicle's transport (set up for this vehicle)
      * \param perception the vehicle's perception (null: one with default attributes)
      */
     void Setup(Ptr<CoordinationController> controller,
+               Ptr<MscmFleet> fleet,
                uint32_t vehicle,
                Ptr<MscmTransport> transport,
                Ptr<VehiclePerception> perception = nullptr);
@@ -166,11 +170,11 @@ class MscmApplication : public Application, private MscmAgent::Actions
         return m_intentsSent;
     }
 
-    // Called by the controller after every traffic step, in vehicle order.
+    // Called by the fleet after every traffic step, in vehicle order.
 
     /// \brief Timers and execution checks.
     void Tick();
-    /// \brief The periodic trigger check (the controller calls it every CheckInterval).
+    /// \brief The periodic trigger check (the fleet calls it every CheckInterval).
     void CheckTrigger();
     /// \brief The tracking-trajectories rule.
     void TrackIntent();
@@ -210,6 +214,7 @@ class MscmApplication : public Application, private MscmAgent::Actions
     void SendIntent();
 
     Ptr<CoordinationController> m_controller;           //!< the run
+    Ptr<MscmFleet> m_fleet;                             //!< the equipped vehicles
     Ptr<HighwayTraffic> m_traffic;                      //!< the traffic
     Ptr<MscmTransport> m_transport;                     //!< how messages leave and arrive
     uint32_t m_vehicle = 0;                             //!< vehicle identifier
