@@ -185,7 +185,8 @@ class PenetrationDrawTestCase : public TestCase
 
 /**
  * \ingroup intent-sharing-tests
- * \brief Runs of mixed fleets: nothing at all at share 0; at 0.5 every HV and RV equipped.
+ * \brief Runs of mixed fleets: nothing at all at share 0 (also once the fleet is disposed); at
+ * 0.5 every HV and RV equipped.
  */
 class PenetrationRunTestCase : public TestCase
 {
@@ -213,6 +214,16 @@ class PenetrationRunTestCase : public TestCase
                 sent += t.sent;
             }
             NS_TEST_ASSERT_MSG_EQ(sent, 0, "no message");
+        }
+        {
+            // A fleet without applications lives only as long as its helper: disposed (as
+            // when it is freed), it must leave the traffic's steps, which run on without it.
+            Fleet f(2000.0, 0.0, 0.0);
+            f.mscm.GetFleet()->Dispose();
+            f.traffic->Start();
+            Simulator::Stop(Seconds(1.0));
+            Simulator::Run();
+            NS_TEST_ASSERT_MSG_GT(f.traffic->GetState().GetStep(), 5u, "the traffic ran on");
         }
         {
             Fleet f(2000.0, 0.5, 0.5);

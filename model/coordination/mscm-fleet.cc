@@ -44,6 +44,11 @@ MscmFleet::~MscmFleet()
 void
 MscmFleet::DoDispose()
 {
+    // A fleet nobody holds any more (no application, its helper gone) leaves the steps.
+    if (m_traffic)
+    {
+        m_traffic->TraceDisconnectWithoutContext("Step", MakeCallback(&MscmFleet::OnStep, this));
+    }
     m_controller = nullptr;
     m_traffic = nullptr;
     m_apps.clear();

@@ -38,7 +38,8 @@ class VehiclePerception;
  * timers and execution checks, (2) every CheckInterval of the controller its trigger check,
  * (3) its Intent generation. Phase 1 runs for all vehicles before phase 2, so every
  * coordination that ends at a step has ended before anyone checks the separation at that
- * step. MscmHelper::Install creates it; the applications keep it (and the helper).
+ * step. MscmHelper::Install creates it; the applications keep it (and the helper); disposed,
+ * it leaves the traffic's steps.
  */
 class MscmFleet : public Object
 {
