@@ -1185,6 +1185,148 @@ class V2xFastPathTestCase : public TestCase
 
 /**
  * \ingroup intent-sharing-tests
+ * \brief The plan's window approximation (PlanAhead): plans from the nearest known vehicles
+ * ahead in each lane stay within a stated tolerance of the whole window's, over 3 s of the
+ * loop at 25 vehicles per km and lane; fewer vehicles err more.
+ */
+class V2xPlanAheadTestCase : public TestCase
+{
+  public:
+    V2xPlanAheadTestCase()
+        : TestCase("intent-v2x: plans from the 4 nearest known vehicles ahead per lane are "
+                   "within 0.5 m and 0.1 m/s of the whole window's in 99 % of plans, and "
+                   "differ more with 1")
+    {
+    }
+
+  private:
+    /// Deviations of the approximate plans from the whole window's.
+    struct Deviations
+    {
+        std::vector<double> ds; //!< per plan, the largest position difference [m]
+        std::vector<double> dv; //!< per plan, the largest speed difference [m/s]
+        uint32_t lanes = 0;     //!< plans with a point in another lane
+        uint32_t plans = 0;     //!< plans compared
+        uint32_t same = 0;      //!< plans identical bit for bit
+
+        /// \return the q-quantile (nearest rank) of x
+        static double Quantile(std::vector<double> x, double q)
+        {
+            std::sort(x.begin(), x.end());
+            const auto r = static_cast<size_t>(std::ceil(q * static_cast<double>(x.size())));
+            return x[std::max<size_t>(r, 1) - 1];
+        }
+    };
+
+    /**
+     * \param ahead the approximation's vehicles per lane
+     * \return the deviations of its plans from the whole window's
+     */
+    static Deviations Compare(uint32_t ahead)
+    {
+        uint64_t oldRun = RngSeedManager::GetRun();
+        RngSeedManager::SetRun(5);
+        HighwayTrafficHelper helper;
+        helper.SetTrafficAttribute("Density", DoubleValue(25.0));
+        helper.SetTrafficAttribute("Directions", UintegerValue(1));
+        helper.SetTrafficAttribute("RoadLength", DoubleValue(2000.0));
+        Ptr<HighwayTraffic> traffic = helper.Create(0);
+        RngSeedManager::SetRun(oldRun);
+        TrafficState world = traffic->GetState();
+        TrafficStepper stepper = traffic->GetStepper();
+        const RoadGeometry& road = world.GetRoad();
+        const double dt = stepper.GetConfig().timeStep;
+        for (int k = 0; k < 300; ++k)
+        {
+            stepper.Step(world);
+        }
+        uint32_t maxId = 0;
+        for (uint32_t i = 0; i < world.GetN(); ++i)
+        {
+            maxId = std::max(maxId, world.GetId(i));
+        }
+        // Everyone hears the whole window's plans (the Intents a run would carry).
+        std::vector<IntentStore> stores(maxId + 1);
+        IntentV2xPredictor planner(stepper);
+        std::vector<MscmTrajectoryPoint> full;
+        std::vector<MscmTrajectoryPoint> approx;
+        Deviations dev;
+        for (uint32_t round = 0; round < 15; ++round)
+        {
+            for (uint32_t i = 0; i < world.GetN(); ++i)
+            {
+                if (world.GetParams(i).IsObstacle() || (world.GetId(i) + round) % 5 != 0)
+                {
+                    continue;
+                }
+                const uint32_t id = world.GetId(i);
+                planner.SetStore(&stores[id]);
+                planner.Plan(world, i, 6.0, 0.5, approx, ahead);
+                planner.Plan(world, i, 6.0, 0.5, full);
+                if (full.size() != approx.size() || full.empty())
+                {
+                    continue;
+                }
+                double ds = 0.0;
+                double dv = 0.0;
+                bool lane = false;
+                bool same = true;
+                for (size_t k = 0; k < full.size(); ++k)
+                {
+                    ds = std::max(ds, std::abs(full[k].s - approx[k].s));
+                    dv = std::max(dv, std::abs(full[k].v - approx[k].v));
+                    lane = lane || full[k].lane != approx[k].lane;
+                    same = same && full[k].s == approx[k].s && full[k].v == approx[k].v;
+                }
+                dev.ds.push_back(ds);
+                dev.dv.push_back(dv);
+                dev.lanes += lane;
+                dev.same += same;
+                ++dev.plans;
+                MscmMessage m;
+                m.type = MscmMessage::INTENT;
+                m.timestamp = world.GetTime();
+                m.source = id;
+                m.state.lane = static_cast<uint8_t>(world.GetLane(i));
+                m.state.position = world.GetPosition(i);
+                m.state.speed = world.GetSpeed(i);
+                m.state.length = world.GetLength(i);
+                m.trajectory = full;
+                auto intent = ReceivedIntent::Create(m, road, world.GetTypes(), dt);
+                for (uint32_t j = 0; j < world.GetN(); ++j)
+                {
+                    if (j != i &&
+                        std::abs(road.Signed(world.GetPosition(i), world.GetPosition(j))) <= 500.0)
+                    {
+                        stores[world.GetId(j)].Add(intent, world.GetTime());
+                    }
+                }
+            }
+            stepper.Step(world);
+            stepper.Step(world);
+        }
+        return dev;
+    }
+
+    void DoRun() override
+    {
+        const Deviations four = Compare(4);
+        const Deviations one = Compare(1);
+        NS_TEST_ASSERT_MSG_GT(four.plans, 400u, "plans compared");
+        // Measured: with 4 (and 3) every plan is the whole window's bit for bit; with 2, 2 of
+        // 450 differ (0.64 m); with 1, 61 differ (p99 3.2 m, 63 with another lane).
+        NS_TEST_ASSERT_MSG_LT_OR_EQ(Deviations::Quantile(four.ds, 0.99), 0.5, "position, p99");
+        NS_TEST_ASSERT_MSG_LT_OR_EQ(Deviations::Quantile(four.dv, 0.99), 0.1, "speed, p99");
+        NS_TEST_ASSERT_MSG_LT_OR_EQ(four.lanes, four.plans / 100, "plans in another lane");
+        NS_TEST_ASSERT_MSG_GT(Deviations::Quantile(one.ds, 0.99),
+                              1.0,
+                              "1 ahead: the window matters");
+        NS_TEST_ASSERT_MSG_GT(one.lanes, 0u, "1 ahead: plans change lanes");
+    }
+};
+
+/**
+ * \ingroup intent-sharing-tests
  * \brief Over-the-air intent sharing suite.
  */
 class IntentV2xTestSuite : public TestSuite
@@ -1203,6 +1345,7 @@ class IntentV2xTestSuite : public TestSuite
         AddTestCase(new V2xUnsafeLaneChangeTestCase, TestCase::QUICK);
         AddTestCase(new V2xPlanTestCase, TestCase::QUICK);
         AddTestCase(new V2xFastPathTestCase, TestCase::QUICK);
+        AddTestCase(new V2xPlanAheadTestCase, TestCase::QUICK);
     }
 };
 
