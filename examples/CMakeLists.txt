@@ -4,6 +4,7 @@ build_lib_example(
   NAME highway-intent
   SOURCE_FILES highway-intent.cc
                highway-intent-parameters.cc
+               highway-intent-profile.cc
   LIBRARIES_TO_LINK ${libintent-sharing}
                     ${libcore}
 )

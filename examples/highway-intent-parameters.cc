@@ -191,6 +191,11 @@ HighwayIntentParameters::AddTo(CommandLine& cmd)
               shadowingDistance);
     AddText(cmd, "pcap", "pcap file prefix of the radio (empty: none; needs wave)", pcap);
     AddText(cmd, "db", "outcome database (SQLite; --db= writes none)", db);
+    AddText(cmd,
+            "profile",
+            "a profile of options (scenarios/profiles/NAME.profile, or a file), read "
+            "before the other options, which override it",
+            profile);
     cmd.AddValue("quiet",
                  "no progress on stderr",
                  MakeBoundCallback(&HighwayIntentParameters::Store, &m_text["quiet"]),
@@ -426,6 +431,11 @@ HighwayIntentParameters::Record(RunParameters& rp) const
     rp.AddOption("db", db, false);
     rp.AddOption("quiet", quiet ? "true" : "false", false);
     rp.AddOption("channelMetrics", channelMetrics ? "true" : "false", false);
+    if (!profile.empty())
+    {
+        // Where the options came from: they are recorded themselves.
+        rp.AddOption("profile", profile, false);
+    }
 }
 
 bool

@@ -53,6 +53,7 @@ class HighwayIntentParameters
     std::string db = "outcomes.db";        //!< outcome database (empty: none)
     bool quiet = false;                    //!< no progress on stderr
     bool channelMetrics = true;            //!< channel metrics of the radio (wave)
+    std::string profile;                   //!< --profile (expanded by HighwayIntentProfile)
 
     /// \brief Registers every option, all taken as text (CommandLine would read "25x" as 25
     /// and "my file.db" as "my"); Check parses and validates them.

@@ -18,6 +18,7 @@
  */
 
 #include "highway-intent-parameters.h"
+#include "highway-intent-profile.h"
 
 #include "ns3/core-module.h"
 #include "ns3/highway-traffic-helper.h"
@@ -200,6 +201,12 @@ int
 main(int argc, char* argv[])
 {
     const auto wallStart = std::chrono::steady_clock::now();
+    HighwayIntentProfile profile; // --profile: its options go before the user's own
+    if (!profile.Expand(argc, argv))
+    {
+        std::cerr << "highway-intent: " << profile.GetError() << std::endl;
+        return 1;
+    }
     HighwayIntentParameters p;
     CommandLine cmd(__FILE__);
     p.AddTo(cmd);
