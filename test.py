@@ -7,7 +7,7 @@ over this module's test suites only (--suite=intent-sharing-*: the tree also bui
 ns-3's own suites, which are not run) and the example runs listed in test/examples-to-run.py,
 then the Python tests of the campaign and report scripts (scenarios/test_*.py) unless a suite
 or an example is selected (in /usr/bin/python3 when the python3 running this script, a pyenv or
-a virtual environment, lacks Debian's numpy, scipy and matplotlib).
+a virtual environment, lacks Debian's numpy, scipy, matplotlib and optuna).
 
 Any option is passed to ns-3's test.py (for example --suite=intent-sharing-road, -v,
 --fullness=EXTENSIVE). Exits non-zero on any failure and ends with "N passed, M failed".
@@ -59,10 +59,11 @@ class _Result(unittest.TextTestResult):
         self._line("SKIP", test)
 
 
-# The report's libraries, Debian's python3-numpy, python3-scipy and python3-matplotlib (set up
-# by utils/bootstrap.sh), belong to /usr/bin/python3; another python3 first in PATH (pyenv, a
-# virtual environment) does not see them.
-LIBRARIES = "import numpy, scipy, matplotlib"
+# The report's and the calibration's libraries, Debian's python3-numpy, python3-scipy,
+# python3-matplotlib and python3-optuna (set up by utils/bootstrap.sh), belong to
+# /usr/bin/python3; another python3 first in PATH (pyenv, a virtual environment) does not see
+# them.
+LIBRARIES = "import numpy, scipy, matplotlib, optuna"
 DEBIAN_PYTHON = "/usr/bin/python3"
 ONLY_PYTHON_TESTS = "INTENT_SHARING_PYTHON_TESTS_ONLY"
 
@@ -95,8 +96,8 @@ def python_tests():
     python = scenarios_python()
     if os.path.realpath(python) == os.path.realpath(sys.executable):
         return run_python_tests()
-    print("intent-sharing: the Python tests run in %s (it has numpy, scipy and matplotlib)"
-          % python, flush=True)
+    print("intent-sharing: the Python tests run in %s (it has numpy, scipy, matplotlib and "
+          "optuna)" % python, flush=True)
     proc = subprocess.Popen([python, os.path.abspath(__file__)], stdout=subprocess.PIPE,
                             universal_newlines=True,
                             env=dict(os.environ, **{ONLY_PYTHON_TESTS: "1"}))

@@ -20,6 +20,7 @@ cpp_examples = [
     ("highway-intent --duration=60 --warmup=30 --predictor=baseline-ca --scenario=obstacle", "True", "False"),
     ("highway-intent --length=2000 --duration=10 --warmup=5 --channel=wave --radio=abstract --predictor=intent --penetration=0.5 --truckPenetration=0 --scenario=obstacle", "True", "False"),
     ("highway-intent --length=1000 --duration=5 --warmup=2 --channel=wave --radio=abstract --predictor=intent-v2x --intentPolicy=periodic --intentRate=5", "True", "False"),
+    ("highway-intent --profile=study-text --length=1000 --duration=5 --warmup=2 --predictor=intent", "True", "False"),
     ("traffic-benchmark --seconds=10", "True", "False"),
     ("prediction-benchmark --seconds=5 --warmup=5", "True", "False"),
     ("prediction-error --warmup=10 --samples=2 --egoStride=50", "True", "False"),

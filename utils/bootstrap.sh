@@ -3,9 +3,9 @@
 # Copyright (c) 2026 The intent-sharing authors (see AUTHORS)
 #
 # Sets up the managed ns-3.37 tree that the root `./ns3` and `./test.py` forward to:
-# Debian packages (the build's, and numpy, scipy and matplotlib for scenarios/report.py), the
-# ns-3.37 source (checked by SHA-256 and cached outside the clone), the module linked in as
-# contrib/intent-sharing, configure and build with every core and ccache.
+# Debian packages (the build's, numpy, scipy and matplotlib for scenarios/report.py, optuna for
+# scenarios/calibrate.py), the ns-3.37 source (checked by SHA-256 and cached outside the clone),
+# the module linked in as contrib/intent-sharing, configure and build with every core and ccache.
 #
 # Usage: utils/bootstrap.sh [default|optimized]     (profile; default: "default")
 #        utils/bootstrap.sh patch-stubs NS3_TREE    (only the stub-header change, see below)
@@ -26,9 +26,10 @@ NS3_DEB_VERSION=3.37-2
 NS3_TARBALL=ns3_${NS3_VERSION}.orig.tar.bz2
 NS3_SHA256=dfa5ca1994ff3dbe1d4b23cef54e05e6079f5707a2ed6055f717bdd5b458c38d
 MODULES="wave;stats;intent-sharing"
-# The build's, then scenarios/report.py's statistics and plots (for /usr/bin/python3).
+# The build's, then scenarios/report.py's statistics and plots and scenarios/calibrate.py's
+# optimiser (for /usr/bin/python3).
 PACKAGES="g++ cmake ninja-build ccache libeigen3-dev libsqlite3-dev pkg-config python3 bzip2
-python3-numpy python3-scipy python3-matplotlib"
+python3-numpy python3-scipy python3-matplotlib python3-optuna"
 # What the module links into ns-3's contrib/ (everything the module's CMake needs).
 MODULE_ENTRIES="CMakeLists.txt model helper examples test doc"
 

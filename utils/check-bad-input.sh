@@ -25,6 +25,8 @@ cd "$WORK"
 "$BIN" --length=1000 --duration=2 --warmup=0 --quiet >/dev/null
 before=$(sha256sum outcomes.db)
 echo "not a database" >notes.db
+# A profile with a malformed second line (two options on one line).
+printf -- '--dPred=450\n--dPred=450 --density=15\n' >malformed.profile
 
 bad=0
 while IFS='|' read -r args expect; do
@@ -92,6 +94,11 @@ done <<'EOF'
 --ns3::HighwayTraffic::CarTimeGap=-1|--ns3::HighwayTraffic::CarTimeGap=-1: out of range
 --ns3::MscmApplication::RequestInterval=50ms|shorter than the traffic step
 --ns3::CoordinationController::CheckInterval=150ms|whole multiple of the traffic step
+--profile=no-such-profile|no-such-profile.profile: no such profile
+--profile=/nonexistent-directory/x.profile|/nonexistent-directory/x.profile: no such profile
+--profile=malformed.profile|malformed.profile:2: .--dPred=450 --density=15. is not one option
+--profile=|--profile needs a name
+--profile=malformed.profile --profile=study-text|--profile given twice
 EOF
 # radio-benchmark writes no database: exit status 1 and the message, before it simulates.
 while IFS='|' read -r args expect; do
