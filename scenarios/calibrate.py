@@ -77,7 +77,8 @@ exported profile say so.
 SLURM: --slurm writes DIR/slurm/calibrate-<time>.sbatch, an array of --slurm-workers tasks
 that each run trials against the same storage until the budget is reached (Optuna's workers
 share one RDB storage; on a cluster DIR must be on a file system with working locks, or give
---storage with a database server), and submits it; with --dry-run it prints the script only.
+--storage with a database server), and submits it; with --dry-run it prints the script only,
+with --wait it waits for the array, printing the trials' progress, then the summary.
 
 Exporting: --export NAME writes the best complete trial's options, one per line, each with a
 comment saying where it came from, to scenarios/profiles/NAME.profile (a NAME with a '/' or
@@ -95,6 +96,7 @@ import re
 import shlex
 import signal
 import socket
+import subprocess
 import sys
 import time
 import warnings
@@ -408,7 +410,7 @@ class Study:
         optuna.logging.set_verbosity(optuna.logging.WARNING)
         warnings.filterwarnings("ignore", category=optuna.exceptions.ExperimentalWarning)
         if create:
-            study = optuna.create_study(study_name=STUDY_NAME, storage=self.storage_url,
+            study = optuna.create_study(study_name=STUDY_NAME, storage=self.storage(),
                                         direction="minimize", load_if_exists=True,
                                         sampler=self.sampler(0), pruner=self.pruner())
             if not study.get_trials(deepcopy=False):
@@ -416,10 +418,17 @@ class Study:
                 study.enqueue_trial(default_values(self.cfg), user_attrs={"defaults": True})
             return study
         try:
-            return optuna.load_study(study_name=STUDY_NAME, storage=self.storage_url,
+            return optuna.load_study(study_name=STUDY_NAME, storage=self.storage(),
                                      sampler=self.sampler(0), pruner=self.pruner())
         except KeyError:
             raise CalibrationError("%s holds no study yet" % self.dir)
+
+    def storage(self):
+        """The RDB storage; SQLite waits up to a minute for a lock, as parallel workers take
+        turns writing."""
+        kwargs = {"connect_args": {"timeout": 60}} if self.storage_url.startswith(
+            "sqlite:") else None
+        return optuna.storages.RDBStorage(self.storage_url, engine_kwargs=kwargs)
 
     def sampler(self, ended):
         return optuna.samplers.TPESampler(seed=self.cfg["sampler_seed"] + ended,
@@ -782,7 +791,44 @@ def submit_slurm(st, args, log):
     job = campaign.sbatch(["sbatch", "--parsable", path])
     log("calibrate: submitted %d workers as array job %s (%s); follow it with: %s %s --status"
         % (args.slurm_workers, job, path, os.path.abspath(__file__), st.dir))
-    return 0
+    if not args.wait:
+        return 0
+    return wait_slurm(st, job, args.budget, log)
+
+
+def trial_counts(study):
+    counts = {}
+    for t in study.get_trials(deepcopy=False):
+        counts[t.state.name.lower()] = counts.get(t.state.name.lower(), 0) + 1
+    return counts
+
+
+def wait_slurm(st, job, budget, log):
+    """Waits until the array job has left the queue, printing the trials' states; 0 if the
+    budget was reached."""
+    study = st.optuna_study(create=False)
+    start = time.time()
+    last = None
+    while True:
+        try:
+            out = subprocess.run(["squeue", "-h", "-j", job, "-o", "%T"], timeout=60,
+                                 stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
+                                 universal_newlines=True)
+            queued = out.returncode == 0 and out.stdout.strip() != ""
+        except subprocess.TimeoutExpired:
+            queued = True
+        text = ", ".join("%d %s" % (n, k) for k, n in sorted(trial_counts(study).items()))
+        if text != last:
+            log("calibrate: trials: %s after %s" % (text, campaign.fmt_time(time.time() - start)))
+            last = text
+        if not queued:
+            break
+        time.sleep(2)
+    trials = study.get_trials(deepcopy=False)
+    retried = retried_numbers(trials)
+    done = sum(1 for t in trials if ended(t, retried))
+    sys.stdout.write(summary(st))
+    return 0 if done >= budget else 1
 
 
 # ---------------------------------------------------------------------------------------------
@@ -858,6 +904,8 @@ def main(argv=None, runner=None):
                    help="write the best trial as scenarios/profiles/NAME.profile, run nothing")
     p.add_argument("--slurm", action="store_true", help="submit an array of workers")
     p.add_argument("--slurm-workers", type=int, default=4, help="array tasks (default 4)")
+    p.add_argument("--wait", action="store_true",
+                   help="with --slurm: wait for the array, showing the trials' progress")
     p.add_argument("--slurm-arg", action="append", default=[],
                    help="sbatch options, e.g. --slurm-arg='--partition=short --time=4:00:00'")
     p.add_argument("--slurm-throttle", type=int, default=0,
@@ -866,6 +914,8 @@ def main(argv=None, runner=None):
     args = p.parse_args(argv)
     if args.budget < 0 or args.jobs < 1 or args.slurm_workers < 1 or args.slurm_throttle < 0:
         p.error("--budget must be >= 0, --jobs and --slurm-workers >= 1, --slurm-throttle >= 0")
+    if args.wait and not args.slurm:
+        p.error("--wait goes with --slurm")
 
     def log(text):
         print(text, file=sys.stderr)

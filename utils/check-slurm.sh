@@ -5,8 +5,9 @@
 # Proves the campaign's SLURM path for real: installs slurm-wlm and munge from Debian when
 # missing, starts a private one-node cluster (own munge key and socket, own ports, state in a
 # temporary directory), submits a tiny campaign (seconds of simulated time on a short road) as
-# a job array with a merge job, waits, checks the merged database and the report, and shuts
-# the daemons down again (also on failure).
+# a job array with a merge job, waits, checks the merged database and the report, runs a tiny
+# calibration as an array of two workers sharing one Optuna storage, and shuts the daemons down
+# again (also on failure).
 #
 # Usage: utils/check-slurm.sh [default|optimized]   (the build to run; default: default)
 # Needs root (slurmctld, slurmd and munged run as root, as in a one-node test cluster) and a
@@ -27,10 +28,10 @@ need=""
 for c in slurmctld slurmd sbatch munged; do
     command -v "$c" >/dev/null || need="slurm-wlm munge"
 done
-# The report's statistics and plots (utils/bootstrap.sh installs them too); Debian's packages
-# belong to /usr/bin/python3.
-/usr/bin/python3 -c "import numpy, scipy, matplotlib" 2>/dev/null ||
-    need="$need python3-numpy python3-scipy python3-matplotlib"
+# The report's statistics and plots and the calibration's optimiser (utils/bootstrap.sh installs
+# them too); Debian's packages belong to /usr/bin/python3.
+/usr/bin/python3 -c "import numpy, scipy, matplotlib, optuna" 2>/dev/null ||
+    need="$need python3-numpy python3-scipy python3-matplotlib python3-optuna"
 if [ -n "$need" ]; then
     log "installing:$need"
     apt-get update -qq
@@ -155,3 +156,26 @@ for f in study-table.md study-table.csv lane-change-offset-no-obstacle-d15.png \
     [ -s "$WORK/report/$f" ] || die "the report wrote no $f"
 done
 log "SLURM campaign: 8 runs complete and merged, report written"
+
+log "a tiny calibration as an array of 2 workers: budget 3 trials of 1 seed x 4 cells"
+start=$(date +%s)
+python3 "$ROOT/scenarios/calibrate.py" "$WORK/calibration" --slurm --wait --no-build \
+    --build-profile="$PROFILE" --slurm-workers 2 --budget 3 --seeds 1 --length 1000 \
+    --duration 8 --warmup 2 || {
+    tail -20 "$WORK"/calibration/slurm/*.out 2>/dev/null
+    die "the calibration failed"
+}
+log "calibration array took $(($(date +%s) - start)) s"
+/usr/bin/python3 - "$WORK/calibration" <<'EOF' || die "the calibration's study is not as expected"
+import glob, os, sqlite3, sys
+con = sqlite3.connect(os.path.join(sys.argv[1], "study.db"))
+states = dict(con.execute("SELECT state, count(*) FROM trials GROUP BY state").fetchall())
+# Two workers may both start a last trial: one more than the budget.
+assert set(states) == {"COMPLETE"} and states["COMPLETE"] in (3, 4), states
+trials = glob.glob(os.path.join(sys.argv[1], "trials", "trial-*"))
+assert len(trials) == states["COMPLETE"], trials
+for t in trials:
+    runs = glob.glob(os.path.join(t, "runs", "*", "outcomes.db"))
+    assert len(runs) == 4, (t, runs)
+EOF
+log "SLURM calibration: every trial complete, by 2 workers on one storage"
