@@ -340,7 +340,7 @@ class KnownMinimum(unittest.TestCase):
                 f.write("#!/bin/sh\nexit 1\n")
             os.chmod(program, 0o755)
             d = os.path.join(tmp, "cal")
-            rc, out, err = quiet(calibrate.main, [d, "--binary", program, "--budget", "40",
+            rc, out, err = quiet(calibrate.main, [d, "--binary", program, "--budget", "30",
                                                   "--seeds", "1"], runner=runner)
             self.assertEqual(rc, 0, err)
             study = calibrate.Study(d).load().optuna_study(create=False)
