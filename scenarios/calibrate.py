@@ -67,8 +67,9 @@ DIR/study.db is the Optuna storage (sqlite:///DIR/study.db), DIR/calibration.jso
 settings. Rerunning the command continues up to --budget ended trials (complete, pruned or
 failed): a complete run is never run again, a trial interrupted (Ctrl-C, SIGTERM, a killed
 worker or array task) is run again with the same values, reusing its complete runs. The sampler
-is seeded per trial with --sampler-seed plus the number of ended trials, so a resumed study
-proposes what an uninterrupted one would. Other settings in an existing DIR are refused.
+is seeded per trial with --sampler-seed plus the trial's number (not counting the re-runs of
+interrupted trials), so parallel workers draw apart and a resumed study proposes what an
+uninterrupted one would. Other settings in an existing DIR are refused.
 
 Scale: by default a trial's runs are short (2 km, 60 s measured after a 30 s warm-up, three
 seeds) and the fit is at that reduced scale, not the study's 5 km and 600 s; the summary and the
@@ -430,8 +431,8 @@ class Study:
             "sqlite:") else None
         return optuna.storages.RDBStorage(self.storage_url, engine_kwargs=kwargs)
 
-    def sampler(self, ended):
-        return optuna.samplers.TPESampler(seed=self.cfg["sampler_seed"] + ended,
+    def sampler(self, index):
+        return optuna.samplers.TPESampler(seed=self.cfg["sampler_seed"] + index,
                                           n_startup_trials=10, constant_liar=True)
 
     @staticmethod
@@ -605,10 +606,13 @@ def _work(st, study, budget, jobs, runner, log, max_failures):
             log("calibrate: %d trials ended (budget %d)%s" % (
                 done, budget, ", %d running elsewhere" % running if running else ""))
             return 0
-        # Seeded by the trials ended so far: a resumed study proposes what an uninterrupted
-        # one would.
-        study.sampler = st.sampler(done)
         trial = study.ask()
+        # TPE draws when the values are suggested, with a sampler seeded by the trial's index
+        # (its number without the re-runs before it): unique among parallel workers, and what
+        # an uninterrupted study would draw.
+        reruns = sum(1 for t in study.get_trials(deepcopy=False)
+                     if "retry_of" in t.user_attrs and t.number < trial.number)
+        study.sampler = st.sampler(trial.number - reruns)
         values = suggest(st.cfg, trial)
         what = "the defaults" if trial.user_attrs.get("defaults") else (
             "again, as trial %d" % trial.user_attrs["retry_of"]

@@ -277,6 +277,37 @@ class Resume(unittest.TestCase):
         self.assertEqual(self.invocations(), [])
 
 
+class Reproducible(unittest.TestCase):
+    def test_resumed_study_draws_the_same(self):
+        """A study interrupted in its second trial and resumed ends with the trials of an
+        uninterrupted one (the sampler is seeded by the trial's index)."""
+
+        def values(d):
+            study = calibrate.Study(d).load().optuna_study(create=False)
+            return [t.params for t in study.trials
+                    if t.state == calibrate.optuna.trial.TrialState.COMPLETE]
+
+        with tempfile.TemporaryDirectory() as tmp:
+            program = stand_in(tmp)
+            argv = ["--binary", program, "--budget", "4", "--seeds", "2"]
+            a, b = os.path.join(tmp, "a"), os.path.join(tmp, "b")
+            rc, _, err = quiet(calibrate.main, [a] + argv, runner=stub_runner)
+            self.assertEqual(rc, 0, err)
+            calls = []
+
+            def interrupting(c, todo, jobs):
+                calls.append(1)
+                return 130 if len(calls) == 4 else stub_runner(c, todo, jobs)
+
+            rc, _, err = quiet(calibrate.main, [b] + argv, runner=interrupting)
+            self.assertEqual(rc, 130, err)
+            rc, _, err = quiet(calibrate.main, [b] + argv, runner=stub_runner)
+            self.assertEqual(rc, 0, err)
+            self.assertEqual(len(values(a)), 4)
+            self.assertEqual(values(b), values(a))
+            self.assertEqual(len(calibrate.Study(b).load().optuna_study(create=False).trials), 5)
+
+
 class Slurm(unittest.TestCase):
     def test_script_well_formed(self):
         with tempfile.TemporaryDirectory() as tmp:
@@ -312,33 +343,41 @@ class Slurm(unittest.TestCase):
             self.assertEqual(cmd[3:], ["--worker", "--budget", "40", "--jobs", "1"])
 
 
+def stub_runner(c, todo, jobs):
+    """Stands in for campaign.run_local: writes each run's database, its rates the published
+    ones at politeness 0.7 and separation 700 m (the other parameters change nothing)."""
+    for name, args in todo:
+        o = dict(a[2:].split("=", 1) for a in args)
+        p = float(o["ns3::HighwayTraffic::CarPoliteness"])
+        s = float(o["ns3::CoordinationController::Separation"])
+        density = float(o["density"])
+        pub_ok, pub_bad, _ = report.PUBLISHED[(density, calibrate.PUBLISHED_AS[o["predictor"]])]
+        factor = math.exp(3 * (p - 0.7) + (s - 700) / 200)
+        vh = 100.0
+        d = c.run_dir(name)
+        os.makedirs(d, exist_ok=True)
+        test_scenarios.make_db(os.path.join(d, "outcomes.db"), [cell_run(
+            name, density, o["predictor"], int(o["RngRun"]), vh,
+            int(round(pub_ok * vh * factor)), int(round(pub_bad * vh / factor)))])
+    return 0
+
+
+def stand_in(tmp):
+    """A program that is never run (the stub runner writes the databases)."""
+    program = os.path.join(tmp, "prog")
+    with open(program, "w") as f:
+        f.write("#!/bin/sh\nexit 1\n")
+    os.chmod(program, 0o755)
+    return program
+
+
 class KnownMinimum(unittest.TestCase):
     def test_finds_it(self):
-        """A stand-in whose rates equal the published ones at politeness 0.7 and separation
-        700 m (the other parameters change nothing): the search gets there."""
-
-        def runner(c, todo, jobs):
-            for name, args in todo:
-                o = dict(a[2:].split("=", 1) for a in args)
-                p = float(o["ns3::HighwayTraffic::CarPoliteness"])
-                s = float(o["ns3::CoordinationController::Separation"])
-                density = float(o["density"])
-                pub_ok, pub_bad, _ = report.PUBLISHED[(density, calibrate.PUBLISHED_AS[
-                    o["predictor"]])]
-                factor = math.exp(3 * (p - 0.7) + (s - 700) / 200)
-                vh = 100.0
-                d = c.run_dir(name)
-                os.makedirs(d, exist_ok=True)
-                test_scenarios.make_db(os.path.join(d, "outcomes.db"), [cell_run(
-                    name, density, o["predictor"], int(o["RngRun"]), vh,
-                    int(round(pub_ok * vh * factor)), int(round(pub_bad * vh / factor)))])
-            return 0
+        """The search gets near the stand-in's minimum (stub_runner)."""
+        runner = stub_runner
 
         with tempfile.TemporaryDirectory() as tmp:
-            program = os.path.join(tmp, "prog")
-            with open(program, "w") as f:
-                f.write("#!/bin/sh\nexit 1\n")
-            os.chmod(program, 0o755)
+            program = stand_in(tmp)
             d = os.path.join(tmp, "cal")
             rc, out, err = quiet(calibrate.main, [d, "--binary", program, "--budget", "30",
                                                   "--seeds", "1"], runner=runner)
