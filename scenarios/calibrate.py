@@ -318,8 +318,10 @@ def cell_figures(db):
 
 
 def objective(cells):
-    """(value, {cell: (% term, successful term, unsuccessful term, ours)}) of cell figures
-    (see cell_figures) against report.PUBLISHED; a count of 0 counts as 0.5."""
+    """(value, {"15 baseline": {"terms": (% term, successful term, unsuccessful term),
+    "percent", "ok", "bad" (ours: % successful, successful and unsuccessful per veh-h),
+    "runs"}, ...}) of cell figures (see cell_figures) against report.PUBLISHED; a count of 0
+    counts as 0.5."""
     total = 0.0
     terms = {}
     for density, predictor in CELLS:
@@ -455,6 +457,10 @@ def check_settings(cfg):
                                                              else name))
         if name in ("scenario", "density", "predictor"):
             raise CalibrationError("--set %s: the four cells set it" % s)
+    for p in searched(cfg):
+        if p.name == "dPred" and not p.high < cfg["length"]:
+            raise CalibrationError("--length %g: dPred's range (up to %s m) needs a longer road"
+                                   % (cfg["length"], p.format(p.high)))
     pinned = {option_name(s) for s in cfg["set"]}
     for p in SPACE:
         some = [o for o in p.options if o in pinned]
