@@ -13,6 +13,7 @@ import json
 import math
 import os
 import shlex
+import socket
 import sqlite3
 import stat
 import subprocess
@@ -306,6 +307,47 @@ class Reproducible(unittest.TestCase):
             self.assertEqual(len(values(a)), 4)
             self.assertEqual(values(b), values(a))
             self.assertEqual(len(calibrate.Study(b).load().optuna_study(create=False).trials), 5)
+
+
+class StaleTrial(unittest.TestCase):
+    def test_gone_worker_trial_queued_again(self):
+        """A trial left running by a worker that is gone (killed, time limit) fails and runs
+        again with its values."""
+        with tempfile.TemporaryDirectory() as tmp:
+            program = stand_in(tmp)
+            d = os.path.join(tmp, "cal")
+            argv = [d, "--binary", program, "--seeds", "1"]
+            rc, _, err = quiet(calibrate.main, argv + ["--budget", "1"], runner=stub_runner)
+            self.assertEqual(rc, 0, err)
+            st = calibrate.Study(d).load()
+            study = st.optuna_study(create=False)
+            orphan = study.ask()
+            values = calibrate.suggest(st.cfg, orphan)
+            name = calibrate.trial_name(st.cfg, calibrate.trial_options(st.cfg, values))
+            orphan.set_user_attr("dir", name)
+            os.makedirs(st.trial_dir(name))
+            with open(os.path.join(st.trial_dir(name), "owner"), "w") as f:
+                f.write("pid %s %d\n" % (socket.gethostname(), dead_pid()))
+            saved = calibrate.STALE_AFTER
+            calibrate.STALE_AFTER = 0.0
+            try:
+                rc, _, err = quiet(calibrate.main, argv + ["--budget", "2"], runner=stub_runner)
+            finally:
+                calibrate.STALE_AFTER = saved
+            self.assertEqual(rc, 0, err)
+            self.assertIn("trial 1: its worker is gone; queued again", err)
+            trials = st.optuna_study(create=False).trials
+            states = [t.state.name for t in trials]
+            self.assertEqual(states, ["COMPLETE", "FAIL", "COMPLETE"])
+            self.assertEqual(trials[2].user_attrs["retry_of"], 1)
+            self.assertEqual(trials[2].params, values)
+
+
+def dead_pid():
+    """A process identifier that no process has (a child that has been reaped)."""
+    proc = subprocess.Popen(["true"])
+    proc.wait()
+    return proc.pid
 
 
 class Slurm(unittest.TestCase):
