@@ -727,7 +727,8 @@ def export(st, name, now=None):
     date = now or time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
     origin = "trial %d, objective %.4f, study %s, %s" % (best.number, best.value, st.dir, date)
     path = profile_path(name)
-    lines = ["# highway-intent profile %s: the best trial of scenarios/calibrate.py" % name,
+    title = os.path.basename(path)[:-len(".profile")] if path.endswith(".profile") else name
+    lines = ["# highway-intent profile %s: the best trial of scenarios/calibrate.py" % title,
              "# Fitted to the published no-obstacle Tables I-II at reduced scale: %s." %
              scale_text(st.cfg),
              "# Objective %.4f: sum over the four cells of ((%% successful - published) / 10)^2"
