@@ -6,6 +6,7 @@ build_lib_example(
                highway-intent-parameters.cc
                highway-intent-scenario.cc
                highway-intent-results.cc
+               highway-intent-profile.cc
   LIBRARIES_TO_LINK ${libintent-sharing}
                     ${libcore}
 )

@@ -22,6 +22,7 @@
  */
 
 #include "highway-intent-parameters.h"
+#include "highway-intent-profile.h"
 #include "highway-intent-results.h"
 #include "highway-intent-scenario.h"
 
@@ -42,6 +43,12 @@ int
 main(int argc, char* argv[])
 {
     const auto wallStart = std::chrono::steady_clock::now();
+    HighwayIntentProfile profile; // --profile: its options go before the user's own
+    if (!profile.Expand(argc, argv))
+    {
+        std::cerr << "highway-intent: " << profile.GetError() << std::endl;
+        return 1;
+    }
     // 1. Every option is checked before anything runs or is written.
     HighwayIntentParameters p;
     CommandLine cmd(__FILE__);
