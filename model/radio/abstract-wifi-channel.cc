@@ -340,42 +340,46 @@ AbstractWifiChannel::FindEntry(const Transmission& tx, uint32_t station)
 }
 
 double
-AbstractWifiChannel::PowerAt(Transmission& tx,
-                             uint32_t station,
-                             int64_t entry,
-                             std::optional<Vector>& position)
+AbstractWifiChannel::PowerAt(Transmission& tx, uint32_t station, int64_t entry, Time& arrival)
 {
     if (entry >= 0)
     {
-        return tx.rx[entry].fate == FATE_BELOW ? 0.0 : tx.rx[entry].powerW;
+        const Reception& r = tx.rx[entry];
+        arrival = r.arrival;
+        return r.fate == FATE_BELOW ? 0.0 : r.powerW;
     }
     if (station < tx.slots.size())
     {
         const Slot& slot = tx.slots[station];
         if (slot.serial == tx.serial && slot.entry == SLOT_LAZY)
         {
+            arrival = slot.arrival;
             return slot.powerW;
         }
     }
-    // A weak signal, needed now.
+    // A weak signal, needed now: its power and arrival, from where the station is now.
     const Station& st = m_stations[station];
     double powerW = 0.0;
+    arrival = Time();
     if (!OutOfReach(tx, station) && station != tx.sender)
     {
         ++m_evaluations;
-        position = st.mobility->GetPosition();
-        const Vector& pos = *position;
+        const Vector pos = st.mobility->GetPosition();
         const Vector image = PeriodicPropagationLossModel::MinimumImage(tx.position, pos, m_length);
         const double dbm = RxPowerDbm(m_stations[tx.sender],
                                       tx.position,
                                       st,
                                       pos,
                                       CalculateDistance(tx.position, image));
-        powerW = dbm < m_p.rxSensitivityDbm ? 0.0 : DbmToW(dbm);
+        if (dbm >= m_p.rxSensitivityDbm)
+        {
+            powerW = DbmToW(dbm);
+            arrival = tx.start + m_delay->GetDelay(tx.position, pos);
+        }
     }
     if (station < tx.slots.size())
     {
-        tx.slots[station] = {tx.serial, SLOT_LAZY, powerW};
+        tx.slots[station] = {tx.serial, SLOT_LAZY, powerW, arrival};
     }
     return powerW;
 }
@@ -412,19 +416,12 @@ AbstractWifiChannel::CollectInterference(const Transmission& tx,
         {
             continue;
         }
-        const int64_t e = FindEntry(*other, station);
-        std::optional<Vector> position;
-        const double powerW = PowerAt(*other, station, e, position);
+        Time arrival;
+        const double powerW = PowerAt(*other, station, FindEntry(*other, station), arrival);
         if (powerW <= 0.0)
         {
             continue;
         }
-        if (e < 0 && !position)
-        {
-            position = m_stations[station].mobility->GetPosition();
-        }
-        const Time arrival = e >= 0 ? other->rx[e].arrival
-                                    : other->start + m_delay->GetDelay(other->position, *position);
         const Time s = std::max(arrival, from);
         const Time en = std::min(arrival + other->duration, to);
         if (en > s)
@@ -721,7 +718,7 @@ AbstractWifiChannel::Transmit(uint32_t station,
     if (tx->slots.size() < m_stations.size())
     {
         // Serial ~0 is never a transmission's: the new slots are invalid.
-        tx->slots.resize(m_stations.size(), Slot{~static_cast<uint64_t>(0), -1, 0.0});
+        tx->slots.resize(m_stations.size(), Slot{~static_cast<uint64_t>(0), -1, 0.0, Time()});
     }
     // Overlapping in time and near enough that some station has both (a reception entry, or a
     // signal within the sensitivity range, both found by the index's x): beyond that neither
@@ -776,18 +773,18 @@ AbstractWifiChannel::Transmit(uint32_t station,
             {
                 r.fate = FATE_BELOW;
                 r.powerW = DbmToW(dbm);
-                tx->slots[c] = {tx->serial, static_cast<int64_t>(tx->rx.size()), 0.0};
+                tx->slots[c] = {tx->serial, static_cast<int64_t>(tx->rx.size()), 0.0, Time()};
                 tx->rx.push_back(r);
             }
             else
             {
-                tx->slots[c] = {tx->serial, SLOT_LAZY, 0.0};
+                tx->slots[c] = {tx->serial, SLOT_LAZY, 0.0, Time()};
             }
             continue;
         }
         r.fate = FATE_UNDETECTED;
         r.powerW = DbmToW(dbm);
-        tx->slots[c] = {tx->serial, static_cast<int64_t>(tx->rx.size()), 0.0};
+        tx->slots[c] = {tx->serial, static_cast<int64_t>(tx->rx.size()), 0.0, Time()};
         tx->rx.push_back(r);
         Arrive(tx, static_cast<uint32_t>(tx->rx.size() - 1));
     }

@@ -224,6 +224,7 @@ class AbstractWifiChannel : public Channel
         uint64_t serial; //!< the transmission's serial if the slot is valid for it
         int64_t entry;   //!< the station's entry in rx, or SLOT_LAZY
         double powerW;   //!< SLOT_LAZY: the power computed for PowerAt [W]
+        Time arrival;    //!< SLOT_LAZY with a power above 0: when the signal reaches the station
     };
 
     /// Slot::entry of a station without an entry whose power is known (Slot::powerW).
@@ -325,13 +326,11 @@ class AbstractWifiChannel : public Channel
      * \param tx the transmission
      * \param station the station
      * \param entry the station's entry in tx.rx (FindEntry), or -1
-     * \param position set to the station's position where it was read to compute the power
+     * \param arrival set, where the power is above 0, to when the signal reaches the station
+     * (computed with the power, from the station's position then, and remembered with it)
      * \return the power after RxGain [W]
      */
-    double PowerAt(Transmission& tx,
-                   uint32_t station,
-                   int64_t entry,
-                   std::optional<Vector>& position);
+    double PowerAt(Transmission& tx, uint32_t station, int64_t entry, Time& arrival);
 
     /**
      * \param tx a transmission
