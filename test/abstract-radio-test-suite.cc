@@ -14,6 +14,7 @@
 #include "ns3/node.h"
 #include "ns3/packet.h"
 #include "ns3/periodic-propagation-delay-model.h"
+#include "ns3/propagation-loss-model.h"
 #include "ns3/random-variable-stream.h"
 #include "ns3/rng-seed-manager.h"
 #include "ns3/simulator.h"
@@ -501,6 +502,64 @@ class DataRateTestCase : public TestCase
 
 /**
  * \ingroup intent-sharing-tests
+ * \brief The abstraction's two-ray power in watts agrees with ns-3's
+ * TwoRayGroundPropagationLossModel in dBm (DbmToW of it) within 1e-12, in both of its branches
+ * (Friis to the crossover distance, d^-4 beyond), with the model's attributes read.
+ */
+class TwoRayWattsTestCase : public TestCase
+{
+  public:
+    TwoRayWattsTestCase()
+        : TestCase("Two-ray ground in watts equals ns-3's model in dBm within 1e-12, both branches")
+    {
+    }
+
+  private:
+    void DoRun() override
+    {
+        Ptr<TwoRayGroundPropagationLossModel> model =
+            CreateObject<TwoRayGroundPropagationLossModel>();
+        model->SetAttribute("Frequency", DoubleValue(5.89e9));
+        model->SetAttribute("SystemLoss", DoubleValue(1.3));
+        model->SetAttribute("MinDistance", DoubleValue(0.7));
+        model->SetAttribute("HeightAboveZ", DoubleValue(0.5));
+        const double txDbm = 23.0;
+        const double gainDb = 2.5;
+        const auto watts = AbstractWifiChannel::TwoRayWatts::From(model, txDbm, gainDb);
+        Ptr<ConstantPositionMobilityModel> a = CreateObject<ConstantPositionMobilityModel>();
+        Ptr<ConstantPositionMobilityModel> b = CreateObject<ConstantPositionMobilityModel>();
+        Ptr<UniformRandomVariable> u = CreateObject<UniformRandomVariable>();
+        u->SetStream(777);
+        const double sensitivityDbm = -85.0;
+        double worst = 0.0;
+        uint32_t friis = 0;
+        uint32_t ray = 0;
+        uint32_t thresholdMismatches = 0;
+        for (uint32_t i = 0; i < 100000; ++i)
+        {
+            const double d = i % 10 == 0 ? u->GetValue(0.0, 2.0) : u->GetValue(0.0, 2000.0);
+            const double zt = i % 2 ? 1.5 : u->GetValue(0.5, 4.0);
+            const double zr = i % 2 ? 1.5 : u->GetValue(0.5, 4.0);
+            a->SetPosition(Vector(0.0, 0.0, zt));
+            b->SetPosition(Vector(d, 0.0, zr));
+            const double dbm = model->CalcRxPower(txDbm, a, b) + gainDb;
+            const double reference = DbmToW(dbm);
+            const double w = watts(d, zt, zr);
+            worst = std::max(worst, std::abs(w - reference) / reference);
+            const double cross = 4 * M_PI * (zt + 0.5) * (zr + 0.5) / watts.lambda;
+            (d <= cross ? friis : ray) += 1;
+            thresholdMismatches += (dbm < sensitivityDbm) != (w < DbmToW(sensitivityDbm)) &&
+                                   std::abs(dbm - sensitivityDbm) > 1e-9;
+        }
+        NS_TEST_ASSERT_MSG_LT(worst, 1e-12, "relative difference from DbmToW of the model's dBm");
+        NS_TEST_ASSERT_MSG_GT(friis, 1000u, "the Friis branch was tried");
+        NS_TEST_ASSERT_MSG_GT(ray, 1000u, "the two-ray branch was tried");
+        NS_TEST_ASSERT_MSG_EQ(thresholdMismatches, 0u, "sides of RxSensitivity that differ");
+    }
+};
+
+/**
+ * \ingroup intent-sharing-tests
  * The two conversions the hot path makes in integers or doubles give ns-3's own results: the
  * propagation delay's Seconds() (rounding to the nearest nanosecond) and the InterferenceHelper's
  * bit count (truncation), on random values and on the values where a shortcut goes wrong
@@ -687,6 +746,7 @@ class AbstractRadioTestSuite : public TestSuite
         AddTestCase(new DeferTestCase, TestCase::QUICK);
         AddTestCase(new DataRateTestCase, TestCase::QUICK);
         AddTestCase(new ExactConversionsTestCase, TestCase::QUICK);
+        AddTestCase(new TwoRayWattsTestCase, TestCase::QUICK);
         AddTestCase(new PdrTestCase, TestCase::QUICK);
     }
 };

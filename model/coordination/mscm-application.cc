@@ -156,8 +156,9 @@ MscmApplication::GetTypeId()
             .AddAttribute("PlanAhead",
                           "The plan's window (an approximation of the forecast, for speed): "
                           "at most this many known vehicles ahead of the ego in each lane, the "
-                          "nearest (0: the whole prediction window, as the trigger's forecast)",
-                          UintegerValue(0),
+                          "nearest (0: the whole prediction window, as the trigger's forecast; "
+                          "with 4, plans measured identical to the whole window's)",
+                          UintegerValue(4),
                           MakeUintegerAccessor(&MscmApplication::m_planAhead),
                           MakeUintegerChecker<uint32_t>())
             .AddAttribute("IntentPointInterval",

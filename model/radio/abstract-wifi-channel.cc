@@ -10,6 +10,7 @@
 #include "periodic-propagation-delay-model.h"
 #include "periodic-propagation-loss-model.h"
 
+#include "ns3/boolean.h"
 #include "ns3/double.h"
 #include "ns3/log.h"
 #include "ns3/mobility-model.h"
@@ -53,6 +54,13 @@ AbstractWifiChannel::GetTypeId()
                           DoubleValue(13.0),
                           MakeDoubleAccessor(&AbstractWifiChannel::m_fadingMargin),
                           MakeDoubleChecker<double>(0.0))
+            .AddAttribute("TwoRayInWatts",
+                          "With two-ray ground alone as the loss: each signal's power computed "
+                          "in watts in one expression (TwoRayWatts, within 1e-12 of ns-3's dBm "
+                          "path), instead of the model's dBm and a power of ten",
+                          BooleanValue(true),
+                          MakeBooleanAccessor(&AbstractWifiChannel::m_twoRayInWatts),
+                          MakeBooleanChecker())
             .AddAttribute("OutcomeRange",
                           "Frames' fates are reported (Outcome trace) for stations up to this "
                           "distance from the sender [m]",
@@ -101,6 +109,9 @@ AbstractWifiChannel::AbstractWifiChannel()
       m_maxZ(0.0),
       m_eagerRange(-1.0),
       m_fadingIsPerFrame(false),
+      m_twoRayInWatts(true),
+      m_useTwoRayWatts(false),
+      m_sensitivityW(0.0),
       m_sensitivityRange(-1.0),
       m_busyHorizon(MilliSeconds(20)),
       m_transmissions(0),
@@ -366,14 +377,16 @@ AbstractWifiChannel::PowerAt(Transmission& tx, uint32_t station, int64_t entry, 
         ++m_evaluations;
         const Vector pos = st.mobility->GetPosition();
         const Vector image = PeriodicPropagationLossModel::MinimumImage(tx.position, pos, m_length);
-        const double dbm = RxPowerDbm(m_stations[tx.sender],
-                                      tx.position,
-                                      st,
-                                      pos,
-                                      CalculateDistance(tx.position, image));
-        if (dbm >= m_p.rxSensitivityDbm)
+        bool below;
+        const double w = RxPowerW(m_stations[tx.sender],
+                                  tx.position,
+                                  st,
+                                  pos,
+                                  CalculateDistance(tx.position, image),
+                                  below);
+        if (!below)
         {
-            powerW = DbmToW(dbm);
+            powerW = w;
             arrival = tx.start + m_delay->GetDelay(tx.position, pos);
         }
     }
@@ -581,6 +594,70 @@ AbstractWifiChannel::RxPowerDbm(const Station& sender,
            m_p.rxGainDb;
 }
 
+double
+AbstractWifiChannel::RxPowerW(const Station& sender,
+                              const Vector& senderPosition,
+                              const Station& st,
+                              const Vector& position,
+                              double distance,
+                              bool& below) const
+{
+    if (m_useTwoRayWatts)
+    {
+        const double w = m_twoRay(distance, senderPosition.z, position.z);
+        below = w < m_sensitivityW;
+        return w;
+    }
+    const double dbm = RxPowerDbm(sender, senderPosition, st, position, distance);
+    below = dbm < m_p.rxSensitivityDbm;
+    return DbmToW(dbm);
+}
+
+AbstractWifiChannel::TwoRayWatts
+AbstractWifiChannel::TwoRayWatts::From(Ptr<const TwoRayGroundPropagationLossModel> model,
+                                       double txPowerDbm,
+                                       double rxGainDb)
+{
+    DoubleValue frequency;
+    DoubleValue systemLoss;
+    DoubleValue minDistance;
+    DoubleValue heightAboveZ;
+    model->GetAttribute("Frequency", frequency);
+    model->GetAttribute("SystemLoss", systemLoss);
+    model->GetAttribute("MinDistance", minDistance);
+    model->GetAttribute("HeightAboveZ", heightAboveZ);
+    TwoRayWatts p;
+    p.lambda = 299792458.0 / frequency.Get(); // as TwoRayGroundPropagationLossModel::SetFrequency
+    p.systemLoss = systemLoss.Get();
+    p.minDistance = minDistance.Get();
+    p.heightAboveZ = heightAboveZ.Get();
+    p.scaleW = DbmToW(txPowerDbm + rxGainDb);
+    return p;
+}
+
+double
+AbstractWifiChannel::TwoRayWatts::operator()(double distance, double txZ, double rxZ) const
+{
+    // GetDeterministicRxPower's query positions: (0, 0, txZ) and (distance, 0, rxZ).
+    const double dz = rxZ - txZ;
+    const double d = std::sqrt(distance * distance + dz * dz);
+    if (d <= minDistance)
+    {
+        return scaleW;
+    }
+    const double ht = txZ + heightAboveZ;
+    const double hr = rxZ + heightAboveZ;
+    const double dCross = (4 * M_PI * ht * hr) / lambda;
+    if (d <= dCross)
+    {
+        const double pd = M_PI * d;
+        return scaleW * ((lambda * lambda) / (16 * pd * pd * systemLoss));
+    }
+    const double h2 = ht * hr;
+    const double d2 = d * d;
+    return scaleW * ((h2 * h2) / (d2 * d2 * systemLoss));
+}
+
 void
 AbstractWifiChannel::AddBusy(Station& st, Time start, Time end)
 {
@@ -683,6 +760,14 @@ AbstractWifiChannel::Transmit(uint32_t station,
             shadowing->GetAttribute("DecorrelationDistance", decorrelation);
         }
         m_fadingIsPerFrame = shadowing && decorrelation.Get() <= 0.0 && !shadowing->GetNext();
+        Ptr<TwoRayGroundPropagationLossModel> twoRay =
+            DynamicCast<TwoRayGroundPropagationLossModel>(m_loss->GetDeterministic());
+        m_useTwoRayWatts = m_twoRayInWatts && twoRay && !m_loss->GetFading();
+        if (m_useTwoRayWatts)
+        {
+            m_twoRay = TwoRayWatts::From(twoRay, m_p.txPowerDbm, m_p.rxGainDb);
+        }
+        m_sensitivityW = DbmToW(m_p.rxSensitivityDbm);
         // Stations a signal can matter to without another one: detectable or CCA busy alone,
         // less a margin for sums of weak signals (and for fading, when the loss has a random part).
         const double eager = WToDbm(std::min(m_p.pdMinRssiW, m_p.ccaThresholdW)) - m_eagerMarginDb;
@@ -761,18 +846,23 @@ AbstractWifiChannel::Transmit(uint32_t station,
         const double dz = pos.z - tx->position.z;
         const double distance = std::sqrt(dx * dx + dy * dy);
         ++m_evaluations;
-        const double dbm =
-            RxPowerDbm(sender, tx->position, st, pos, std::sqrt(distance * distance + dz * dz));
+        bool below;
+        const double powerW = RxPowerW(sender,
+                                       tx->position,
+                                       st,
+                                       pos,
+                                       std::sqrt(distance * distance + dz * dz),
+                                       below);
         Reception r;
         r.station = c;
         r.distance = distance;
         r.arrival = now + m_delay->GetDelay(tx->position, pos);
-        if (dbm < m_p.rxSensitivityDbm)
+        if (below)
         {
             if (outcomes && distance <= m_outcomeRange)
             {
                 r.fate = FATE_BELOW;
-                r.powerW = DbmToW(dbm);
+                r.powerW = powerW;
                 tx->slots[c] = {tx->serial, static_cast<int64_t>(tx->rx.size()), 0.0, Time()};
                 tx->rx.push_back(r);
             }
@@ -783,7 +873,7 @@ AbstractWifiChannel::Transmit(uint32_t station,
             continue;
         }
         r.fate = FATE_UNDETECTED;
-        r.powerW = DbmToW(dbm);
+        r.powerW = powerW;
         tx->slots[c] = {tx->serial, static_cast<int64_t>(tx->rx.size()), 0.0, Time()};
         tx->rx.push_back(r);
         Arrive(tx, static_cast<uint32_t>(tx->rx.size() - 1));

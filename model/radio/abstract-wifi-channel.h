@@ -13,6 +13,7 @@
 #include "ns3/mac48-address.h"
 #include "ns3/nstime.h"
 #include "ns3/packet.h"
+#include "ns3/propagation-loss-model.h"
 #include "ns3/simple-ref-count.h"
 #include "ns3/traced-callback.h"
 #include "ns3/vector.h"
@@ -75,6 +76,39 @@ class UniformRandomVariable;
 class AbstractWifiChannel : public Channel
 {
   public:
+    /**
+     * \brief Two-ray ground's received power in watts, in one expression: ns-3's
+     * TwoRayGroundPropagationLossModel (Friis to the crossover distance, then d^-4) for a
+     * transmitter and a receiver on the road, without its dBm round trip (a logarithm, then a
+     * power of ten, per signal). Agrees with DbmToW of the model's dBm to 1e-12 (relative).
+     */
+    struct TwoRayWatts
+    {
+        double lambda = 0.0;       //!< wavelength [m] (the model's C / Frequency)
+        double systemLoss = 1.0;   //!< the model's SystemLoss
+        double minDistance = 0.0;  //!< the model's MinDistance [m]
+        double heightAboveZ = 0.0; //!< the model's HeightAboveZ [m]
+        double scaleW = 0.0;       //!< DbmToW(TxPower + RxGain) [W]
+
+        /**
+         * \param model the two-ray model (its attributes are read)
+         * \param txPowerDbm the transmit power [dBm]
+         * \param rxGainDb the receive gain [dB]
+         * \return the model's parameters
+         */
+        static TwoRayWatts From(Ptr<const TwoRayGroundPropagationLossModel> model,
+                                double txPowerDbm,
+                                double rxGainDb);
+
+        /**
+         * \param distance as PeriodicPropagationLossModel::GetDeterministicRxPower's [m]
+         * \param txZ the transmitter's height [m]
+         * \param rxZ the receiver's height [m]
+         * \return the received power after the receive gain [W]
+         */
+        double operator()(double distance, double txZ, double rxZ) const;
+    };
+
     /// The fate of a frame at one station (what the channel metrics count).
     enum Outcome : uint8_t
     {
@@ -405,6 +439,24 @@ class AbstractWifiChannel : public Channel
                       double distance) const;
 
     /**
+     * \brief RxPowerDbm in watts (deterministic two-ray ground: TwoRayWatts, unless
+     * TwoRayInWatts is false), and whether it is below RxSensitivity.
+     * \param sender the transmitting station
+     * \param senderPosition its position
+     * \param st the receiving station
+     * \param position its position
+     * \param distance the distance RxPowerDbm takes [m]
+     * \param below set to true if the power is below RxSensitivity
+     * \return the power [W]
+     */
+    double RxPowerW(const Station& sender,
+                    const Vector& senderPosition,
+                    const Station& st,
+                    const Vector& position,
+                    double distance,
+                    bool& below) const;
+
+    /**
      * \param pieces interference pieces
      * \param at a time
      * \return their summed power at that time [W]
@@ -470,6 +522,10 @@ class AbstractWifiChannel : public Channel
     double m_maxZ;                   //!< highest z at refresh [m]
     double m_eagerRange;             //!< cached eager reach [m]
     bool m_fadingIsPerFrame;         //!< the random part is shadowing drawn anew per signal
+    bool m_twoRayInWatts;            //!< attribute TwoRayInWatts
+    bool m_useTwoRayWatts;           //!< the loss is two-ray ground alone and TwoRayInWatts
+    TwoRayWatts m_twoRay;            //!< its parameters
+    double m_sensitivityW;           //!< RxSensitivity [W]
     double m_sensitivityRange;       //!< cached reach above sensitivity [m]
     Time m_maxDelay;                 //!< delay across the sensitivity range
     Time m_busyHorizon;              //!< busy periods kept this long
