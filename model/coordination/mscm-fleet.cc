@@ -12,6 +12,7 @@
 #include "ns3/intent-v2x-predictor.h"
 #include "ns3/log.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace ns3
@@ -198,22 +199,73 @@ MscmFleet::CountIntentAudience(uint32_t sender)
     const double xi = road.X(w.GetDirection(i), w.GetPosition(i));
     const double yi = road.Y(w.GetDirection(i), w.GetLane(i));
     const double range = bins * stats.distanceBin;
-    for (uint32_t j = 0; j < w.GetN(); ++j)
-    {
+    const double length = road.GetLength();
+    auto count = [&](uint32_t j) {
         if (j == i || j >= m_apps.size() || !m_apps[j])
         {
-            continue;
+            return;
         }
         double dx = road.Signed(xi, road.X(w.GetDirection(j), w.GetPosition(j)));
         if (std::abs(dx) >= range)
         {
-            continue;
+            return;
         }
         double dy = yi - road.Y(w.GetDirection(j), w.GetLane(j));
         auto bin = static_cast<uint32_t>(std::sqrt(dx * dx + dy * dy) / stats.distanceBin);
         if (bin < bins)
         {
             ++stats.intentsInRange[bin];
+        }
+    };
+    // Each lane's vehicles are sorted by position: only those within the range (plus a margin
+    // for rounding; the test above is the exact one) are visited, O(range) instead of O(N).
+    const double reach = range + 1.0;
+    if (2.0 * reach >= length)
+    {
+        for (uint32_t j = 0; j < w.GetN(); ++j)
+        {
+            count(j);
+        }
+        return;
+    }
+    for (uint32_t gl = 0; gl < road.GetTotalLanes(); ++gl)
+    {
+        const std::vector<uint32_t>& lane = w.GetLaneVehicles(gl);
+        if (lane.empty())
+        {
+            continue;
+        }
+        // The position in this lane's direction that is at the sender's x.
+        const double centre = w.GetDirection(lane.front()) == 0 ? xi : length - xi;
+        double lo = centre - reach;
+        double hi = centre + reach;
+        auto visit = [&](double from, double to) {
+            auto first =
+                std::lower_bound(lane.begin(), lane.end(), from, [&w](uint32_t j, double x) {
+                    return w.GetPosition(j) < x;
+                });
+            for (auto it = first; it != lane.end() && w.GetPosition(*it) < to; ++it)
+            {
+                count(*it);
+            }
+        };
+        if (!road.IsPeriodic())
+        {
+            visit(std::max(lo, 0.0), std::min(hi, length) + 1e-9);
+        }
+        else if (lo < 0.0)
+        {
+            visit(lo + length, length + 1.0);
+            visit(-1.0, hi);
+        }
+        else if (hi > length)
+        {
+            visit(lo, length + 1.0);
+            visit(-1.0, hi - length);
+        }
+        else
+        {
+            visit(lo, hi);
         }
     }
 }
