@@ -131,6 +131,10 @@ void
 AbstractWifiChannel::DoDispose()
 {
     m_stations.clear();
+    for (auto& tx : m_recent)
+    {
+        tx->overlaps.clear(); // the pointers between overlapping transmissions
+    }
     m_recent.clear();
     m_slotPool.clear();
     m_loss = nullptr;
@@ -335,6 +339,7 @@ AbstractWifiChannel::Prune()
         {
             m_slotPool.push_back(std::move(m_recent.front()->slots));
         }
+        m_recent.front()->overlaps.clear();
         m_recent.pop_front();
     }
 }
@@ -417,12 +422,11 @@ AbstractWifiChannel::CollectInterference(const Transmission& tx,
     {
         return;
     }
-    for (const auto& other : m_recent)
+    // Only the transmissions that overlap tx in time and space can reach a station of tx
+    // during it (the overlap test at their starts is looser than the tests below), and they
+    // are visited in the order of their starts, as the recent list holds them.
+    for (const auto& other : tx.overlaps)
     {
-        if (PeekPointer(other) == &tx)
-        {
-            continue;
-        }
         // A coarse test on the sender's clock first (delays are at most m_maxDelay).
         if (other->start > to + m_maxDelay || other->start + other->duration + m_maxDelay < from ||
             OutOfReach(*other, station))
@@ -820,6 +824,8 @@ AbstractWifiChannel::Transmit(uint32_t station,
             {
                 other->overlapped = true;
                 tx->overlapped = true;
+                other->overlaps.push_back(tx);
+                tx->overlaps.push_back(other);
             }
         }
     }

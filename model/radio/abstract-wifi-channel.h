@@ -281,6 +281,10 @@ class AbstractWifiChannel : public Channel
         std::vector<Slot> slots;
         bool overlapped = false; //!< another transmission overlaps it in time and space
         bool ended = false;      //!< its end was processed
+        /// The transmissions that overlap it in time and space (those `overlapped` was set
+        /// for), by start: what CollectInterference visits instead of every recent one. Cleared
+        /// when it leaves the recent list (which breaks the cycles of these pointers).
+        std::vector<Ptr<Transmission>> overlaps;
     };
 
     /// A frame in a station's preamble detection.
