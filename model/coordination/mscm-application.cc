@@ -226,7 +226,7 @@ MscmApplication::DoDispose()
     m_transport = nullptr;
     m_perception = nullptr;
     m_agent.reset();
-    m_lastIntent.reset();
+    m_lastIntent = nullptr;
     Application::DoDispose();
 }
 
@@ -320,7 +320,7 @@ MscmApplication::StartApplication()
         m_lastIntentTime = Now() - m_random->GetValue(0.0, m_intentInterval.GetSeconds());
     }
     m_nextPlanCheck = Now() + m_random->GetValue(0.0, m_planCheckInterval.GetSeconds());
-    m_lastIntent.reset();
+    m_lastIntent = nullptr;
     m_sendIntents = m_intentSending == INTENTS_ALWAYS ||
                     (m_intentSending == INTENTS_AUTO &&
                      (m_transport->IsLoadedByMessages() ||

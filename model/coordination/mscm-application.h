@@ -213,19 +213,19 @@ class MscmApplication : public Application, private MscmAgent::Actions
     /// \brief Sends an Intent carrying m_plan.
     void SendIntent();
 
-    Ptr<CoordinationController> m_controller;           //!< the run
-    Ptr<MscmFleet> m_fleet;                             //!< the equipped vehicles
-    Ptr<HighwayTraffic> m_traffic;                      //!< the traffic
-    Ptr<MscmTransport> m_transport;                     //!< how messages leave and arrive
-    uint32_t m_vehicle = 0;                             //!< vehicle identifier
-    std::unique_ptr<MscmAgent> m_agent;                 //!< protocol logic
-    Ptr<VehiclePerception> m_perception;                //!< what it knows of the others
-    std::shared_ptr<const ReceivedIntent> m_lastIntent; //!< the last Intent sent
-    double m_lastIntentTime = -1e30;                    //!< when it was sent [s]
-    uint64_t m_intentsSent = 0;                         //!< Intents sent
-    std::vector<MscmTrajectoryPoint> m_plan;            //!< scratch planned trajectory
-    bool m_running = false;                             //!< between start and stop
-    Ptr<UniformRandomVariable> m_random;                //!< Intent phase
+    Ptr<CoordinationController> m_controller; //!< the run
+    Ptr<MscmFleet> m_fleet;                   //!< the equipped vehicles
+    Ptr<HighwayTraffic> m_traffic;            //!< the traffic
+    Ptr<MscmTransport> m_transport;           //!< how messages leave and arrive
+    uint32_t m_vehicle = 0;                   //!< vehicle identifier
+    std::unique_ptr<MscmAgent> m_agent;       //!< protocol logic
+    Ptr<VehiclePerception> m_perception;      //!< what it knows of the others
+    Ptr<const ReceivedIntent> m_lastIntent;   //!< the last Intent sent
+    double m_lastIntentTime = -1e30;          //!< when it was sent [s]
+    uint64_t m_intentsSent = 0;               //!< Intents sent
+    std::vector<MscmTrajectoryPoint> m_plan;  //!< scratch planned trajectory
+    bool m_running = false;                   //!< between start and stop
+    Ptr<UniformRandomVariable> m_random;      //!< Intent phase
 
     // Attributes.
     Time m_requestInterval;        //!< Request period

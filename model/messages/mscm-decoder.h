@@ -48,9 +48,9 @@ class MscmDecoder : public Object
     /// A decoded transmission, shared by every vehicle that received it.
     struct Decoded
     {
-        std::shared_ptr<const MscmMessage> message;   //!< the message (null: malformed)
-        std::shared_ptr<const ReceivedIntent> intent; //!< for an Intent: its trajectory
-        uint32_t bytes = 0;                           //!< payload size
+        std::shared_ptr<const MscmMessage> message; //!< the message (null: malformed)
+        Ptr<const ReceivedIntent> intent;           //!< for an Intent: its trajectory
+        uint32_t bytes = 0;                         //!< payload size
     };
 
     /**

@@ -12,7 +12,7 @@ namespace ns3
 {
 
 bool
-IntentStore::Add(std::shared_ptr<const ReceivedIntent> intent, double receptionTime)
+IntentStore::Add(Ptr<const ReceivedIntent> intent, double receptionTime)
 {
     if (!intent)
     {

@@ -32,10 +32,10 @@ class IntentStore
     /// One sender's latest Intent.
     struct Entry
     {
-        uint32_t sender = 0;                          //!< sender identifier
-        double receivedAt = 0.0;                      //!< reception time [s]
-        double timestamp = 0.0;                       //!< intent->GetTimestamp(), kept here
-        std::shared_ptr<const ReceivedIntent> intent; //!< the Intent
+        uint32_t sender = 0;              //!< sender identifier
+        double receivedAt = 0.0;          //!< reception time [s]
+        double timestamp = 0.0;           //!< intent->GetTimestamp(), kept here
+        Ptr<const ReceivedIntent> intent; //!< the Intent
     };
 
     /**
@@ -44,7 +44,7 @@ class IntentStore
      * \param receptionTime reception time [s]
      * \return true if stored, false if it was older than (or as old as) the one held
      */
-    bool Add(std::shared_ptr<const ReceivedIntent> intent, double receptionTime);
+    bool Add(Ptr<const ReceivedIntent> intent, double receptionTime);
 
     /**
      * \param sender a sender identifier

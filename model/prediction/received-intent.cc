@@ -34,7 +34,7 @@ ReceivedIntent::GuessType(double length, const std::vector<VehicleParams>& types
     return best;
 }
 
-std::shared_ptr<const ReceivedIntent>
+Ptr<const ReceivedIntent>
 ReceivedIntent::Create(const MscmMessage& msg,
                        const RoadGeometry& road,
                        const std::vector<VehicleParams>& types,
@@ -59,7 +59,7 @@ ReceivedIntent::Create(const MscmMessage& msg,
         }
     }
 
-    std::shared_ptr<ReceivedIntent> intent(new ReceivedIntent());
+    Ptr<ReceivedIntent> intent(new ReceivedIntent(), false);
     intent->m_sender = msg.source;
     intent->m_timestamp = msg.timestamp;
     intent->m_direction = st.direction;

@@ -7,7 +7,9 @@
 #define INTENT_SHARING_RECEIVED_INTENT_H
 
 #include "ns3/mscm-message.h"
+#include "ns3/ptr.h"
 #include "ns3/road-geometry.h"
+#include "ns3/simple-ref-count.h"
 #include "ns3/vehicle-params.h"
 
 #include <cstdint>
@@ -23,7 +25,7 @@ namespace ns3
  * queried at any time.
  *
  * Built once per transmission (Create) and shared by every receiver through a
- * std::shared_ptr<const ReceivedIntent>, so it is immutable and At() is cheap: a binary search
+ * Ptr<const ReceivedIntent>, so it is immutable and At() is cheap: a binary search
  * over at most MscmMessage::MAX_POINTS points and a cubic, or, at the times of the traffic's
  * clock (multiples of the grid step given to Create), a table lookup. The table holds what the
  * cubic gives at those times, computed once on construction by the same code, so At() returns
@@ -33,9 +35,11 @@ namespace ns3
  * construction: the first point is wrapped into [0, L) and every later one continues from its
  * predecessor by the minimum-image distance, so they grow continuously across the seam whether
  * the sender wrapped them or not. The vehicle class is guessed from the length, as a receiver
- * knows a vehicle's length (J2735 VehicleSize) but not its driver's parameters. Plain C++.
+ * knows a vehicle's length (J2735 VehicleSize) but not its driver's parameters. Plain C++,
+ * counted by ns-3's SimpleRefCount (not atomic: a simulation is one thread, and every
+ * reception copies one reference into its receiver's IntentStore).
  */
-class ReceivedIntent
+class ReceivedIntent : public SimpleRefCount<ReceivedIntent>
 {
   public:
     /// One point of the planned trajectory.
@@ -63,10 +67,10 @@ class ReceivedIntent
      * finite and > 0): no table
      * \return the shared, immutable intent, or nullptr if the message is not usable
      */
-    static std::shared_ptr<const ReceivedIntent> Create(const MscmMessage& msg,
-                                                        const RoadGeometry& road,
-                                                        const std::vector<VehicleParams>& types,
-                                                        double gridStep = 0.0);
+    static Ptr<const ReceivedIntent> Create(const MscmMessage& msg,
+                                            const RoadGeometry& road,
+                                            const std::vector<VehicleParams>& types,
+                                            double gridStep = 0.0);
 
     /**
      * \brief The type whose length is nearest to a vehicle's, obstacles excluded (ties: the
