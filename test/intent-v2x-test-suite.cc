@@ -1015,6 +1015,38 @@ class V2xPlanTestCase : public TestCase
 };
 
 /**
+ * \brief The scene of the planning loops: a 2 km road, one direction, 25 vehicles per km and
+ * lane (RngRun 5, the global run restored), 30 s after the start.
+ * \param world set to the traffic state
+ * \param stepper set to its stepper
+ * \return the largest vehicle identifier
+ */
+static uint32_t
+LoopScene(TrafficState& world, TrafficStepper& stepper)
+{
+    uint64_t oldRun = RngSeedManager::GetRun();
+    RngSeedManager::SetRun(5);
+    HighwayTrafficHelper helper;
+    helper.SetTrafficAttribute("Density", DoubleValue(25.0));
+    helper.SetTrafficAttribute("Directions", UintegerValue(1));
+    helper.SetTrafficAttribute("RoadLength", DoubleValue(2000.0));
+    Ptr<HighwayTraffic> traffic = helper.Create(0);
+    RngSeedManager::SetRun(oldRun);
+    world = traffic->GetState();
+    stepper = traffic->GetStepper();
+    for (int k = 0; k < 300; ++k)
+    {
+        stepper.Step(world); // leave the initial state behind
+    }
+    uint32_t maxId = 0;
+    for (uint32_t i = 0; i < world.GetN(); ++i)
+    {
+        maxId = std::max(maxId, world.GetId(i));
+    }
+    return maxId;
+}
+
+/**
  * \ingroup intent-sharing-tests
  * \brief The planner's fast path (tabulated Intents, the ego's trajectory alone) gives the
  * reference computation's plans and forecasts bit for bit, through the feedback loop.
@@ -1038,27 +1070,11 @@ class V2xFastPathTestCase : public TestCase
 
     void DoRun() override
     {
-        uint64_t oldRun = RngSeedManager::GetRun();
-        RngSeedManager::SetRun(5);
-        HighwayTrafficHelper helper;
-        helper.SetTrafficAttribute("Density", DoubleValue(25.0));
-        helper.SetTrafficAttribute("Directions", UintegerValue(1));
-        helper.SetTrafficAttribute("RoadLength", DoubleValue(2000.0));
-        Ptr<HighwayTraffic> traffic = helper.Create(0);
-        RngSeedManager::SetRun(oldRun);
-        TrafficState world = traffic->GetState();
-        TrafficStepper stepper = traffic->GetStepper();
+        TrafficState world;
+        TrafficStepper stepper;
+        const uint32_t maxId = LoopScene(world, stepper);
         const RoadGeometry& road = world.GetRoad();
         const double dt = stepper.GetConfig().timeStep;
-        for (int k = 0; k < 300; ++k)
-        {
-            stepper.Step(world); // leave the initial state behind
-        }
-        uint32_t maxId = 0;
-        for (uint32_t i = 0; i < world.GetN(); ++i)
-        {
-            maxId = std::max(maxId, world.GetId(i));
-        }
         // Two copies of the loop: fast (tabulated Intents, Plan) and reference (Intents
         // without a table, Predict's full scene sampled by SampleEgo).
         std::vector<IntentStore> fastStores(maxId + 1);
@@ -1224,27 +1240,11 @@ class V2xPlanAheadTestCase : public TestCase
      */
     static Deviations Compare(uint32_t ahead)
     {
-        uint64_t oldRun = RngSeedManager::GetRun();
-        RngSeedManager::SetRun(5);
-        HighwayTrafficHelper helper;
-        helper.SetTrafficAttribute("Density", DoubleValue(25.0));
-        helper.SetTrafficAttribute("Directions", UintegerValue(1));
-        helper.SetTrafficAttribute("RoadLength", DoubleValue(2000.0));
-        Ptr<HighwayTraffic> traffic = helper.Create(0);
-        RngSeedManager::SetRun(oldRun);
-        TrafficState world = traffic->GetState();
-        TrafficStepper stepper = traffic->GetStepper();
+        TrafficState world;
+        TrafficStepper stepper;
+        const uint32_t maxId = LoopScene(world, stepper);
         const RoadGeometry& road = world.GetRoad();
         const double dt = stepper.GetConfig().timeStep;
-        for (int k = 0; k < 300; ++k)
-        {
-            stepper.Step(world);
-        }
-        uint32_t maxId = 0;
-        for (uint32_t i = 0; i < world.GetN(); ++i)
-        {
-            maxId = std::max(maxId, world.GetId(i));
-        }
         // Everyone hears the whole window's plans (the Intents a run would carry).
         std::vector<IntentStore> stores(maxId + 1);
         IntentV2xPredictor planner(stepper);

@@ -173,7 +173,22 @@ IntentV2xPredictor::Select(const TrafficState& world, uint32_t ego)
             m_candidates[e].keep = true;
         }
     }
-    // Behind: nearest first in each lane (identifier breaks ties, for determinism).
+    // Behind: the `behind` nearest in each lane.
+    RankNearestPerLane();
+    for (size_t r = 0; r < m_order.size(); ++r)
+    {
+        if (m_rank[r] < m_config.behind)
+        {
+            m_candidates[m_order[r]].keep = true;
+        }
+    }
+}
+
+void
+IntentV2xPredictor::RankNearestPerLane()
+{
+    // Nearest first in each lane (all of one side of the ego: ahead, or behind), the identifier
+    // breaking ties, for determinism.
     std::sort(m_order.begin(), m_order.end(), [this](uint32_t x, uint32_t y) {
         const Candidate& a = m_candidates[x];
         const Candidate& b = m_candidates[y];
@@ -183,23 +198,16 @@ IntentV2xPredictor::Select(const TrafficState& world, uint32_t ego)
         }
         if (a.d != b.d)
         {
-            return a.d > b.d;
+            return std::abs(a.d) < std::abs(b.d);
         }
         return a.id < b.id;
     });
-    uint32_t rank = 0;
+    m_rank.resize(m_order.size());
     for (size_t r = 0; r < m_order.size(); ++r)
     {
-        Candidate& c = m_candidates[m_order[r]];
-        if (r > 0 && m_candidates[m_order[r - 1]].lane != c.lane)
-        {
-            rank = 0;
-        }
-        if (rank < m_config.behind)
-        {
-            c.keep = true;
-        }
-        ++rank;
+        const bool first =
+            r == 0 || m_candidates[m_order[r - 1]].lane != m_candidates[m_order[r]].lane;
+        m_rank[r] = first ? 0 : m_rank[r - 1] + 1;
     }
 }
 
@@ -215,32 +223,13 @@ IntentV2xPredictor::KeepNearestAhead(uint32_t ahead, uint32_t lanes)
             m_order.push_back(k);
         }
     }
-    std::sort(m_order.begin(), m_order.end(), [this](uint32_t x, uint32_t y) {
-        const Candidate& a = m_candidates[x];
-        const Candidate& b = m_candidates[y];
-        if (a.lane != b.lane)
-        {
-            return a.lane < b.lane;
-        }
-        if (a.d != b.d)
-        {
-            return a.d < b.d;
-        }
-        return a.id < b.id;
-    });
-    uint32_t rank = 0;
+    RankNearestPerLane();
     for (size_t r = 0; r < m_order.size(); ++r)
     {
-        Candidate& c = m_candidates[m_order[r]];
-        if (r > 0 && m_candidates[m_order[r - 1]].lane != c.lane)
+        if (m_rank[r] >= ahead)
         {
-            rank = 0;
+            m_candidates[m_order[r]].keep = false;
         }
-        if (rank >= ahead)
-        {
-            c.keep = false;
-        }
-        ++rank;
     }
 }
 

@@ -196,6 +196,10 @@ class IntentV2xPredictor : public TrajectoryPredictor
      */
     void KeepNearestAhead(uint32_t ahead, uint32_t lanes);
 
+    /// \brief Sorts m_order (candidates all ahead of the ego, or all behind it) by lane and
+    /// distance, nearest first, and sets m_rank to each one's rank in its lane.
+    void RankNearestPerLane();
+
     /**
      * \brief Predict(), recording every window vehicle or the ego alone.
      * \param world the traffic state now
@@ -258,6 +262,7 @@ class IntentV2xPredictor : public TrajectoryPredictor
     TrafficState m_window;                       //!< the forecast world
     std::vector<Candidate> m_candidates;         //!< scratch: known vehicles
     std::vector<uint32_t> m_order;               //!< scratch: candidate indices
+    std::vector<uint32_t> m_rank;                //!< scratch: rank in its lane of each m_order
     std::vector<uint32_t> m_sensed;              //!< scratch: sensed neighbours (world indices)
     std::vector<uint32_t> m_edge;                //!< scratch: per lane, first heard beyond dPred
     std::vector<uint32_t> m_egoOnly;             //!< scratch: {ego}
