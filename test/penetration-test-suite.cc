@@ -247,6 +247,79 @@ class PenetrationRunTestCase : public TestCase
 
 /**
  * \ingroup intent-sharing-tests
+ * \brief The Intent audience by distance (the delivery ratio's denominator), counted through
+ * the lanes' sorted vehicles, is a count over every vehicle at each Intent sent, on a road long
+ * enough for the lane windows (and their wrap across the seam) to matter, in a mixed fleet.
+ */
+class IntentAudienceTestCase : public TestCase
+{
+  public:
+    IntentAudienceTestCase()
+        : TestCase("penetration: the Intent audience by distance is a count over every equipped "
+                   "vehicle at each Intent sent (5 km, share 0.7)")
+    {
+    }
+
+  private:
+    void DoRun() override
+    {
+        Fleet f(5000.0, 0.7, 0.7, "ideal", "intent-v2x");
+        const MscmStatistics& stats = f.controller->GetMessageStatistics();
+        const uint32_t bins = stats.intentsInRange.size();
+        NS_TEST_ASSERT_MSG_GT(bins, 5u, "distance bins");
+        std::vector<uint64_t> expected(bins, 0);
+        uint64_t intents = 0;
+        const TrafficState& w = f.traffic->GetState();
+        const RoadGeometry& road = w.GetRoad();
+        auto count = [&](uint32_t sender) {
+            const uint32_t i = w.IndexOf(sender);
+            const double xi = road.X(w.GetDirection(i), w.GetPosition(i));
+            const double yi = road.Y(w.GetDirection(i), w.GetLane(i));
+            for (uint32_t j = 0; j < w.GetN(); ++j)
+            {
+                if (j == i || !f.mscm.IsEquipped(w.GetId(j)) || w.GetParams(j).IsObstacle())
+                {
+                    continue;
+                }
+                const double dx = road.Signed(xi, road.X(w.GetDirection(j), w.GetPosition(j)));
+                const double dy = yi - road.Y(w.GetDirection(j), w.GetLane(j));
+                const auto bin =
+                    static_cast<uint32_t>(std::sqrt(dx * dx + dy * dy) / stats.distanceBin);
+                if (std::abs(dx) < bins * stats.distanceBin && bin < bins)
+                {
+                    ++expected[bin];
+                }
+            }
+        };
+        for (uint32_t k = 0; k < f.apps.GetN(); ++k)
+        {
+            f.apps.Get(k)->TraceConnectWithoutContext(
+                "Tx",
+                Callback<void, uint32_t, const MscmMessage&, uint32_t>(
+                    [&](uint32_t id, const MscmMessage& m, uint32_t) {
+                        if (m.type == MscmMessage::INTENT)
+                        {
+                            ++intents;
+                            count(id);
+                        }
+                    }));
+        }
+        f.traffic->Start();
+        Simulator::Stop(Seconds(2.0));
+        Simulator::Run();
+        NS_TEST_ASSERT_MSG_GT(intents, 300u, "Intents sent");
+        uint64_t total = 0;
+        for (uint32_t b = 0; b < bins; ++b)
+        {
+            NS_TEST_ASSERT_MSG_EQ(stats.intentsInRange[b], expected[b], "bin " << b);
+            total += expected[b];
+        }
+        NS_TEST_ASSERT_MSG_GT(total, intents * 50, "receivers in range per Intent");
+    }
+};
+
+/**
+ * \ingroup intent-sharing-tests
  * \brief The trigger with an unequipped V_adj, and the intent predictor with an unequipped
  * window member.
  */
@@ -416,6 +489,7 @@ class PenetrationTestSuite : public TestSuite
         AddTestCase(new PenetrationKnowledgeTestCase, TestCase::QUICK);
         AddTestCase(new FleetStatisticsTestCase, TestCase::QUICK);
         AddTestCase(new PenetrationRunTestCase, TestCase::QUICK);
+        AddTestCase(new IntentAudienceTestCase, TestCase::QUICK);
     }
 };
 
