@@ -225,6 +225,10 @@ HighwayIntentResults::Collect()
     m_results.checks = coordination->GetCounters().checks;
     m_results.predictions = coordination->GetCounters().predictions;
     m_results.triggers = coordination->GetCounters().triggers;
+    m_results.separated = coordination->GetCounters().separated;
+    m_results.blocked = coordination->GetCountBlocked()
+                            ? static_cast<int64_t>(coordination->GetCounters().blocked)
+                            : -1;
     m_results.simulatedEvents = Simulator::GetEventCount();
     m_results.overlaps = traffic->GetOverlapCount();
     m_results.wallSeconds = m_scenario.GetProgress().Elapsed();
@@ -402,7 +406,13 @@ HighwayIntentResults::PrintCounters(std::ostream& os) const
     os << "after the warm-up (the warm-up's counters: phase 'warmup' in the database):\n";
     m_scenario.GetController()->GetMessageStatistics().Print(os);
     os << "since the start: trigger checks " << m_results.checks << ", predictions "
-       << m_results.predictions << ", triggers " << m_results.triggers << "\n";
+       << m_results.predictions << ", triggers " << m_results.triggers
+       << "; skipped by the separation rule " << m_results.separated;
+    if (m_results.blocked >= 0)
+    {
+        os << ", of which would have fired " << m_results.blocked;
+    }
+    os << "\n";
     // The measured part's cost: simulated seconds per wall-clock (CPU) second.
     const HighwayIntentScenario::Progress& progress = m_scenario.GetProgress();
     const double cpuTotal = HighwayIntentScenario::Progress::Cpu();

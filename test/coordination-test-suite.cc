@@ -18,6 +18,7 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <sstream>
 
 using namespace ns3;
 
@@ -568,6 +569,90 @@ class CoordinationServiceTestCase : public TestCase
 
 /**
  * \ingroup intent-sharing-tests
+ * \brief CountBlocked measures the separation rule without changing the run: the checks it
+ * skips are evaluated and counted (some would have fired), and the coordinations, counters and
+ * Intent ages are those of the run without the measurement.
+ */
+class CoordinationCountBlockedTestCase : public TestCase
+{
+  public:
+    CoordinationCountBlockedTestCase()
+        : TestCase("coordination: CountBlocked counts the checks the separation rule blocks, "
+                   "and the run is the same without it")
+    {
+    }
+
+  private:
+    /// What a run gives.
+    struct Outcome
+    {
+        std::string records;             //!< every ended coordination, printed
+        TriggerCheck::Counters counters; //!< the check counters
+        uint64_t ages = 0;               //!< Intent ages recorded
+    };
+
+    /**
+     * \param countBlocked the attribute
+     * \return the run's outcome
+     */
+    static Outcome Run(bool countBlocked)
+    {
+        uint64_t oldRun = RngSeedManager::GetRun();
+        RngSeedManager::SetRun(2);
+        HighwayTrafficHelper helper;
+        helper.SetTrafficAttribute("Density", DoubleValue(25.0));
+        helper.SetTrafficAttribute("RoadLength", DoubleValue(2000.0));
+        Ptr<HighwayTraffic> traffic = helper.Create(0);
+        NodeContainer nodes = helper.Install(traffic);
+        Ptr<CoordinationController> controller = CreateObject<CoordinationController>();
+        controller->SetAttribute("Predictor", StringValue("intent-v2x"));
+        controller->SetAttribute("CountBlocked", BooleanValue(countBlocked));
+        controller->Install(traffic);
+        MscmHelper mscm;
+        mscm.AssignStreams(mscm.Install(controller, nodes), 0);
+        RngSeedManager::SetRun(oldRun);
+        std::ostringstream records;
+        controller->TraceConnectWithoutContext(
+            "CoordinationEnded",
+            Callback<void, const CoordinationRecord&>([&records](const CoordinationRecord& r) {
+                records << r.id << ' ' << r.hv << ' ' << r.rv << ' ' << r.triggerTime << ' '
+                        << r.endTime << ' ' << CoordinationRecord::OutcomeName(r.outcome) << '\n';
+            }));
+        traffic->Start();
+        Simulator::Stop(Seconds(20.0));
+        Simulator::Run();
+        Outcome o;
+        o.records = records.str();
+        o.counters = controller->GetCounters();
+        o.ages = controller->GetMessageStatistics().intentAge.GetCount();
+        Simulator::Destroy();
+        return o;
+    }
+
+    void DoRun() override
+    {
+        const Outcome plain = Run(false);
+        const Outcome measured = Run(true);
+        NS_TEST_ASSERT_MSG_GT(plain.records.size(), 100u, "coordinations ended");
+        NS_TEST_ASSERT_MSG_EQ(measured.records, plain.records, "the same coordinations");
+        NS_TEST_ASSERT_MSG_EQ(measured.counters.checks, plain.counters.checks, "checks");
+        NS_TEST_ASSERT_MSG_EQ(measured.counters.predictions,
+                              plain.counters.predictions,
+                              "predictions");
+        NS_TEST_ASSERT_MSG_EQ(measured.counters.triggers, plain.counters.triggers, "triggers");
+        NS_TEST_ASSERT_MSG_EQ(measured.ages, plain.ages, "Intent ages (none counterfactual)");
+        NS_TEST_ASSERT_MSG_GT(plain.counters.separated, 100u, "checks the rule skipped");
+        NS_TEST_ASSERT_MSG_EQ(measured.counters.separated, plain.counters.separated, "skipped");
+        NS_TEST_ASSERT_MSG_EQ(plain.counters.blocked, 0u, "not measured");
+        NS_TEST_ASSERT_MSG_GT(measured.counters.blocked, 0u, "some skipped checks would fire");
+        NS_TEST_ASSERT_MSG_LT(measured.counters.blocked,
+                              measured.counters.separated,
+                              "not every skipped check would fire");
+    }
+};
+
+/**
+ * \ingroup intent-sharing-tests
  * \brief Coordination suite.
  */
 class CoordinationTestSuite : public TestSuite
@@ -580,6 +665,7 @@ class CoordinationTestSuite : public TestSuite
         AddTestCase(new CoordinationExclusionTestCase, TestCase::QUICK);
         AddTestCase(new CoordinationPrefilterTestCase, TestCase::QUICK);
         AddTestCase(new CoordinationServiceTestCase, TestCase::QUICK);
+        AddTestCase(new CoordinationCountBlockedTestCase, TestCase::QUICK);
         AddTestCase(new CoordinationLongRunTestCase(60.0), TestCase::QUICK);
         AddTestCase(new CoordinationLongRunTestCase(600.0), TestCase::EXTENSIVE);
     }

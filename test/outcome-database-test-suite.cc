@@ -206,6 +206,8 @@ MakeResults()
     res.checks = 1000;
     res.predictions = 100;
     res.triggers = 5;
+    res.separated = 800;
+    res.blocked = 40;
     res.wallSeconds = 12.5;
     res.radio = "highway";
     res.channelMetrics = {{"pdr", 100.0, 125.0, 9, 0.9}, {"cbr_mean", NAN, NAN, 10, 0.25}};
@@ -421,9 +423,9 @@ class OutcomeDatabaseSchemaTestCase : public TestCase
                                   1e-12,
                                   "150 lane changes in 75 vehicle-hours");
         NS_TEST_EXPECT_MSG_EQ(
-            r.Text("SELECT coordinations_active_at_end || ' ' || trigger_checks || ' ' || wall_s "
-                   "FROM runs"),
-            "2 1000 12.5",
+            r.Text("SELECT coordinations_active_at_end || ' ' || trigger_checks || ' ' || "
+                   "checks_separated || ' ' || triggers_blocked || ' ' || wall_s FROM runs"),
+            "2 1000 800 40 12.5",
             "run figures");
     }
 };
@@ -564,13 +566,13 @@ class OutcomeDatabasePathTestCase : public TestCase
         NS_TEST_EXPECT_MSG_EQ(threw, true, "opening another database throws");
         NS_TEST_EXPECT_MSG_EQ((Contents(other) == otherBefore), true, "other database unchanged");
 
-        // A database of a previous schema (5: no penetration columns) is refused, not migrated.
+        // A database of a previous schema (6: no separation counters) is refused, not migrated.
         const std::string older = CreateTempDirFilename("older.db");
         {
             sqlite3* db = nullptr;
             sqlite3_open(older.c_str(), &db);
             sqlite3_exec(db,
-                         "CREATE TABLE runs (run_id TEXT PRIMARY KEY); PRAGMA user_version = 5",
+                         "CREATE TABLE runs (run_id TEXT PRIMARY KEY); PRAGMA user_version = 6",
                          nullptr,
                          nullptr,
                          nullptr);
@@ -578,9 +580,9 @@ class OutcomeDatabasePathTestCase : public TestCase
         }
         const std::string olderBefore = Contents(older);
         NS_TEST_EXPECT_MSG_NE(
-            OutcomeDatabase::CheckPath(older).find("schema version 6"),
+            OutcomeDatabase::CheckPath(older).find("schema version 7"),
             std::string::npos,
-            "schema 5 refused by CheckPath: " << OutcomeDatabase::CheckPath(older));
+            "schema 6 refused by CheckPath: " << OutcomeDatabase::CheckPath(older));
         threw = false;
         try
         {

@@ -116,6 +116,13 @@ CoordinationController::GetTypeId()
                           DoubleValue(500.0),
                           MakeDoubleAccessor(&CoordinationController::m_separation),
                           MakeDoubleChecker<double>(0.0))
+            .AddAttribute("CountBlocked",
+                          "Measure the separation rule: a check it skips is evaluated too, its "
+                          "result only counted (would it have fired?), at the cost of a check "
+                          "per skipped one; the run's outcomes are the same either way",
+                          BooleanValue(false),
+                          MakeBooleanAccessor(&CoordinationController::m_countBlocked),
+                          MakeBooleanChecker())
             .AddAttribute("Prefilter",
                           "Skip, before predicting, vehicles whose lane change is not nearly "
                           "beneficial now (a heuristic: it also skips checks whose prediction "

@@ -158,6 +158,12 @@ class CoordinationController : public Object
         return m_separation;
     }
 
+    /// \return true if the checks the separation rule skips are evaluated (CountBlocked)
+    bool GetCountBlocked() const
+    {
+        return m_countBlocked;
+    }
+
     /// \param r a coordination that starts (its HV sent the first Request)
     void NotifyStarted(const CoordinationRecord& r);
 
@@ -200,6 +206,7 @@ class CoordinationController : public Object
     Time m_rvDecelerationDuration; //!< RV profile first phase
     Time m_laneChangeDuration;     //!< completion estimate minus intended time
     double m_separation;           //!< separation between coordinations [m]
+    bool m_countBlocked;           //!< attribute CountBlocked
     bool m_prefilter;              //!< cheap pre-filter
     double m_prefilterRange;       //!< pre-filter range [m]
     double m_prefilterMargin;      //!< pre-filter margin [m/s^2]

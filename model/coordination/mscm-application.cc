@@ -389,12 +389,25 @@ MscmApplication::CheckTrigger()
     }
     TriggerCheck& check = m_controller->GetTriggerCheck();
     const double now = Now();
+    TrajectoryPredictor& predictor = m_fleet->GetPredictorFor(*m_perception);
     if (m_perception->IsCoordinationNear(m_controller->GetSeparation(), now))
     {
         check.CountSkipped();
+        if (m_controller->GetCountBlocked())
+        {
+            // Would it have fired? Counted, nothing else: the same outcomes either way.
+            m_fleet->SetCounterfactual(true);
+            check.CountIfBlocked(m_perception->GetSensedView(),
+                                 m_perception->GetSelfIndex(),
+                                 m_traffic->GetStepper(),
+                                 predictor,
+                                 m_perception->GetInputFor(predictor),
+                                 m_perception->GetNeighbourModel(),
+                                 m_perception->GetEquipped());
+            m_fleet->SetCounterfactual(false);
+        }
         return;
     }
-    TrajectoryPredictor& predictor = m_fleet->GetPredictorFor(*m_perception);
     const LaneChangeTrigger::Decision& d = check.Check(m_perception->GetSensedView(),
                                                        m_perception->GetSelfIndex(),
                                                        m_traffic->GetStepper(),

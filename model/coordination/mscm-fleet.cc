@@ -68,8 +68,12 @@ MscmFleet::Install(Ptr<CoordinationController> controller)
     m_traffic = controller->GetTraffic();
     m_predictors =
         std::make_unique<PredictorSet>(m_traffic->GetStepper(), controller->GetPredictorConfig());
-    m_predictors->SetAgeObserver(
-        [this](double age) { m_controller->GetStatistics().AddIntentAge(age); });
+    m_predictors->SetAgeObserver([this](double age) {
+        if (!m_counterfactual)
+        {
+            m_controller->GetStatistics().AddIntentAge(age);
+        }
+    });
     m_apps.assign(m_traffic->GetNVehicles(), nullptr);
     m_traffic->TraceConnectWithoutContext("Step", MakeCallback(&MscmFleet::OnStep, this));
 }

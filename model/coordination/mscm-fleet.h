@@ -108,6 +108,16 @@ class MscmFleet : public Object
     /// \return the name of the predictor of the trigger checks
     std::string GetPredictorName() const;
 
+    /**
+     * \brief Marks the predictions that follow as counterfactual (a check the separation rule
+     * skipped, evaluated only to be counted): they record no Intent age.
+     * \param on true while such a check runs
+     */
+    void SetCounterfactual(bool on)
+    {
+        m_counterfactual = on;
+    }
+
     /// \param r a coordination that starts (its HV sent the first Request)
     void NotifyStarted(const CoordinationRecord& r);
 
@@ -144,6 +154,7 @@ class MscmFleet : public Object
     std::vector<uint8_t> m_equipped;                 //!< by identifier (empty: all)
     std::vector<uint32_t> m_activeHosts;             //!< HVs of coordinations in progress
     std::vector<CoordinationRecord> m_activeRecords; //!< their records at the start
+    bool m_counterfactual = false;                   //!< SetCounterfactual
 };
 
 } // namespace ns3

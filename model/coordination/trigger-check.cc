@@ -145,4 +145,20 @@ TriggerCheck::Check(const TrafficState& view,
     return m_decision;
 }
 
+bool
+TriggerCheck::CountIfBlocked(const TrafficState& view,
+                             uint32_t self,
+                             const TrafficStepper& stepper,
+                             TrajectoryPredictor& predictor,
+                             const TrafficState& input,
+                             LaneChangeTrigger::NeighbourModel model,
+                             const std::vector<uint8_t>* equipped)
+{
+    const Counters saved = m_counters;
+    const bool fire = Check(view, self, stepper, predictor, input, model, equipped).fire;
+    m_counters = saved;
+    m_counters.blocked += fire;
+    return fire;
+}
+
 } // namespace ns3

@@ -47,6 +47,10 @@ class TriggerCheck
         uint64_t checks = 0;      //!< vehicle checks due
         uint64_t predictions = 0; //!< checks that passed the pre-filter
         uint64_t triggers = 0;    //!< checks that fired
+        /// due checks skipped because a coordination was near (the separation rule)
+        uint64_t separated = 0;
+        /// of those, the ones that would have fired (counted only where asked: CountIfBlocked)
+        uint64_t blocked = 0;
     };
 
     /**
@@ -98,11 +102,32 @@ class TriggerCheck
                                              LaneChangeTrigger::NeighbourModel model,
                                              const std::vector<uint8_t>* equipped = nullptr);
 
-    /// \brief Counts a due check that was skipped before the pre-filter (e.g. separation).
+    /// \brief Counts a due check that the separation rule skipped.
     void CountSkipped()
     {
         ++m_counters.checks;
+        ++m_counters.separated;
     }
+
+    /**
+     * \brief For a check the separation rule skipped: whether it would have fired. Check()'s
+     * work, with its counters left as they were; counts `blocked` if it would have.
+     * \param view as Check()'s
+     * \param self as Check()'s
+     * \param stepper as Check()'s
+     * \param predictor as Check()'s
+     * \param input as Check()'s
+     * \param model as Check()'s
+     * \param equipped as Check()'s
+     * \return true if the check would have fired
+     */
+    bool CountIfBlocked(const TrafficState& view,
+                        uint32_t self,
+                        const TrafficStepper& stepper,
+                        TrajectoryPredictor& predictor,
+                        const TrafficState& input,
+                        LaneChangeTrigger::NeighbourModel model,
+                        const std::vector<uint8_t>* equipped = nullptr);
 
     /**
      * \param world what the vehicle knows (its sensed view: neighbours with their class's

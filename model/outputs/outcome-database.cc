@@ -54,6 +54,8 @@ CREATE TABLE IF NOT EXISTS runs (
     trigger_checks INTEGER,
     predictions INTEGER,
     triggers INTEGER,
+    checks_separated INTEGER,
+    triggers_blocked INTEGER,
     events INTEGER,
     overlaps INTEGER,
     ns3_version TEXT NOT NULL,
@@ -777,8 +779,8 @@ OutcomeDatabase::CompleteRun(const Run& run, const Results& r)
         Statement u(m_db,
                     "UPDATE runs SET lane_changes = ?, lane_changes_per_veh_h = ?, "
                     "coordinations_active_at_end = ?, trigger_checks = ?, predictions = ?, "
-                    "triggers = ?, events = ?, overlaps = ?, wall_s = ?, status = 'complete', "
-                    "error = NULL "
+                    "triggers = ?, checks_separated = ?, triggers_blocked = ?, events = ?, "
+                    "overlaps = ?, wall_s = ?, status = 'complete', error = NULL "
                     "WHERE run_id = ? AND status = 'running' AND started_at = ?");
         u.Bind(1, r.laneChanges)
             .Bind(2, run.vehicleHours > 0.0 ? r.laneChanges / run.vehicleHours : NAN)
@@ -786,11 +788,20 @@ OutcomeDatabase::CompleteRun(const Run& run, const Results& r)
             .Bind(4, r.checks)
             .Bind(5, r.predictions)
             .Bind(6, r.triggers)
-            .Bind(7, r.simulatedEvents)
-            .Bind(8, r.overlaps)
-            .Bind(9, r.wallSeconds)
-            .Bind(10, run.runId)
-            .Bind(11, run.startedAt)
+            .Bind(7, r.separated);
+        if (r.blocked >= 0)
+        {
+            u.Bind(8, static_cast<uint64_t>(r.blocked));
+        }
+        else
+        {
+            u.BindNull(8);
+        }
+        u.Bind(9, r.simulatedEvents)
+            .Bind(10, r.overlaps)
+            .Bind(11, r.wallSeconds)
+            .Bind(12, run.runId)
+            .Bind(13, run.startedAt)
             .Run();
         if (sqlite3_changes(m_db) != 1)
         {

@@ -36,7 +36,7 @@ class OutcomeDatabase
 {
   public:
     /// Version of the schema (SQLite's user_version); a database of another version is refused.
-    static constexpr int SCHEMA_VERSION = 6;
+    static constexpr int SCHEMA_VERSION = 7;
 
     /// What the `runs` table says about a run.
     struct Run
@@ -138,6 +138,8 @@ class OutcomeDatabase
         uint64_t checks = 0;           //!< trigger checks (whole run)
         uint64_t predictions = 0;      //!< predictions (whole run)
         uint64_t triggers = 0;         //!< triggers (whole run)
+        uint64_t separated = 0;        //!< checks the separation rule skipped (whole run)
+        int64_t blocked = -1;          //!< of those, would have fired (-1: not measured)
         double wallSeconds = 0.0;      //!< wall-clock time of the run [s]
         uint64_t simulatedEvents = 0;  //!< ns-3 events executed
         uint64_t overlaps = 0;         //!< vehicle overlaps counted (0 in a valid run)
