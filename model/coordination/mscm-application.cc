@@ -389,25 +389,20 @@ MscmApplication::CheckTrigger()
     }
     TriggerCheck& check = m_controller->GetTriggerCheck();
     const double now = Now();
-    TrajectoryPredictor& predictor = m_fleet->GetPredictorFor(*m_perception);
-    if (m_perception->IsCoordinationNear(m_controller->GetSeparation(), now))
+    // A check the separation rule skips is evaluated only to be counted, where asked (would it
+    // have fired?); it changes nothing else.
+    const bool separated = m_perception->IsCoordinationNear(m_controller->GetSeparation(), now);
+    if (separated)
     {
         check.CountSkipped();
-        if (m_controller->GetCountBlocked())
+        if (!m_controller->GetCountBlocked())
         {
-            // Would it have fired? Counted, nothing else: the same outcomes either way.
-            m_fleet->SetCounterfactual(true);
-            check.CountIfBlocked(m_perception->GetSensedView(),
-                                 m_perception->GetSelfIndex(),
-                                 m_traffic->GetStepper(),
-                                 predictor,
-                                 m_perception->GetInputFor(predictor),
-                                 m_perception->GetNeighbourModel(),
-                                 m_perception->GetEquipped());
-            m_fleet->SetCounterfactual(false);
+            return;
         }
-        return;
     }
+    m_fleet->SetCounterfactual(separated);
+    check.SetCounterfactual(separated);
+    TrajectoryPredictor& predictor = m_fleet->GetPredictorFor(*m_perception);
     const LaneChangeTrigger::Decision& d = check.Check(m_perception->GetSensedView(),
                                                        m_perception->GetSelfIndex(),
                                                        m_traffic->GetStepper(),
@@ -415,7 +410,9 @@ MscmApplication::CheckTrigger()
                                                        m_perception->GetInputFor(predictor),
                                                        m_perception->GetNeighbourModel(),
                                                        m_perception->GetEquipped());
-    if (!d.fire)
+    check.SetCounterfactual(false);
+    m_fleet->SetCounterfactual(false);
+    if (separated || !d.fire)
     {
         return;
     }

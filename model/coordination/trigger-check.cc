@@ -121,6 +121,23 @@ TriggerCheck::Check(const TrafficState& view,
                     LaneChangeTrigger::NeighbourModel model,
                     const std::vector<uint8_t>* equipped)
 {
+    // A counterfactual check leaves the counters as they were, counting only whether it would
+    // have fired (at every return below).
+    struct Settle
+    {
+        TriggerCheck& check;     //!< this
+        const Counters previous; //!< the counters before
+
+        ~Settle()
+        {
+            if (check.m_counterfactual)
+            {
+                check.m_counters = previous;
+                check.m_counters.blocked += check.m_decision.fire;
+            }
+        }
+    } settle{*this, m_counters};
+
     ++m_counters.checks;
     if (m_config.prefilter && !PassesPrefilter(view, stepper, self))
     {
@@ -143,22 +160,6 @@ TriggerCheck::Check(const TrafficState& view,
         ++m_counters.triggers;
     }
     return m_decision;
-}
-
-bool
-TriggerCheck::CountIfBlocked(const TrafficState& view,
-                             uint32_t self,
-                             const TrafficStepper& stepper,
-                             TrajectoryPredictor& predictor,
-                             const TrafficState& input,
-                             LaneChangeTrigger::NeighbourModel model,
-                             const std::vector<uint8_t>* equipped)
-{
-    const Counters saved = m_counters;
-    const bool fire = Check(view, self, stepper, predictor, input, model, equipped).fire;
-    m_counters = saved;
-    m_counters.blocked += fire;
-    return fire;
 }
 
 } // namespace ns3

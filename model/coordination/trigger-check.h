@@ -110,24 +110,15 @@ class TriggerCheck
     }
 
     /**
-     * \brief For a check the separation rule skipped: whether it would have fired. Check()'s
-     * work, with its counters left as they were; counts `blocked` if it would have.
-     * \param view as Check()'s
-     * \param self as Check()'s
-     * \param stepper as Check()'s
-     * \param predictor as Check()'s
-     * \param input as Check()'s
-     * \param model as Check()'s
-     * \param equipped as Check()'s
-     * \return true if the check would have fired
+     * \brief Marks the checks that follow as counterfactual (one the separation rule skipped,
+     * evaluated only to be counted): Check() then leaves the counters as they were and counts
+     * `blocked` if it would have fired.
+     * \param on true while such a check runs
      */
-    bool CountIfBlocked(const TrafficState& view,
-                        uint32_t self,
-                        const TrafficStepper& stepper,
-                        TrajectoryPredictor& predictor,
-                        const TrafficState& input,
-                        LaneChangeTrigger::NeighbourModel model,
-                        const std::vector<uint8_t>* equipped = nullptr);
+    void SetCounterfactual(bool on)
+    {
+        m_counterfactual = on;
+    }
 
     /**
      * \param world what the vehicle knows (its sensed view: neighbours with their class's
@@ -166,6 +157,7 @@ class TriggerCheck
     LaneChangeTrigger m_trigger;            //!< trigger
     Config m_config;                        //!< settings
     PredictedScene m_scene;                 //!< scratch scene
+    bool m_counterfactual = false;          //!< SetCounterfactual
     Counters m_counters;                    //!< counters
     LaneChangeTrigger::Decision m_decision; //!< last decision
 };
