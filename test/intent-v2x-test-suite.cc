@@ -1047,6 +1047,28 @@ LoopScene(TrafficState& world, TrafficStepper& stepper)
 }
 
 /**
+ * \brief The Intent a vehicle of the planning loops sends with its plan.
+ * \param world the traffic state
+ * \param i the sender's index
+ * \param plan its planned trajectory
+ * \return the message
+ */
+static MscmMessage
+LoopIntent(const TrafficState& world, uint32_t i, const std::vector<MscmTrajectoryPoint>& plan)
+{
+    MscmMessage m;
+    m.type = MscmMessage::INTENT;
+    m.timestamp = world.GetTime();
+    m.source = world.GetId(i);
+    m.state.lane = static_cast<uint8_t>(world.GetLane(i));
+    m.state.position = world.GetPosition(i);
+    m.state.speed = world.GetSpeed(i);
+    m.state.length = world.GetLength(i);
+    m.trajectory = plan;
+    return m;
+}
+
+/**
  * \ingroup intent-sharing-tests
  * \brief The planner's fast path (tabulated Intents, the ego's trajectory alone) gives the
  * reference computation's plans and forecasts bit for bit, through the feedback loop.
@@ -1121,15 +1143,7 @@ class V2xFastPathTestCase : public TestCase
                         !Same(fastPlan[k].t, refPlan[k].t) || !Same(fastPlan[k].s, refPlan[k].s) ||
                         !Same(fastPlan[k].v, refPlan[k].v) || fastPlan[k].lane != refPlan[k].lane;
                 }
-                MscmMessage m;
-                m.type = MscmMessage::INTENT;
-                m.timestamp = world.GetTime();
-                m.source = id;
-                m.state.lane = static_cast<uint8_t>(world.GetLane(i));
-                m.state.position = world.GetPosition(i);
-                m.state.speed = world.GetSpeed(i);
-                m.state.length = world.GetLength(i);
-                m.trajectory = fastPlan;
+                MscmMessage m = LoopIntent(world, i, fastPlan);
                 auto fastIntent = ReceivedIntent::Create(m, road, world.GetTypes(), dt);
                 m.trajectory = refPlan;
                 auto refIntent = ReceivedIntent::Create(m, road, world.GetTypes());
@@ -1283,15 +1297,7 @@ class V2xPlanAheadTestCase : public TestCase
                 dev.lanes += lane;
                 dev.same += same;
                 ++dev.plans;
-                MscmMessage m;
-                m.type = MscmMessage::INTENT;
-                m.timestamp = world.GetTime();
-                m.source = id;
-                m.state.lane = static_cast<uint8_t>(world.GetLane(i));
-                m.state.position = world.GetPosition(i);
-                m.state.speed = world.GetSpeed(i);
-                m.state.length = world.GetLength(i);
-                m.trajectory = full;
+                const MscmMessage m = LoopIntent(world, i, full);
                 auto intent = ReceivedIntent::Create(m, road, world.GetTypes(), dt);
                 for (uint32_t j = 0; j < world.GetN(); ++j)
                 {
