@@ -242,28 +242,27 @@ def trial_options(cfg, values):
     return out
 
 
-def default_values(cfg):
-    """The defaults of the searched parameters (the first trial)."""
+def searched_values(cfg, pick):
+    """{name: pick(param)} of the searched parameters that apply (a parameter's `when` sees the
+    pinned values and those picked before it)."""
     context = pinned_values(cfg)
     values = {}
     for p in searched(cfg):
         context.update(values)
         if p.when and not p.when(context):
             continue
-        values[p.name] = p.default
+        values[p.name] = pick(p)
     return values
+
+
+def default_values(cfg):
+    """The defaults of the searched parameters (the first trial)."""
+    return searched_values(cfg, lambda p: p.default)
 
 
 def suggest(cfg, trial):
     """Draws (or, for an enqueued trial, reads) the searched values."""
-    context = pinned_values(cfg)
-    values = {}
-    for p in searched(cfg):
-        context.update(values)
-        if p.when and not p.when(context):
-            continue
-        values[p.name] = p.suggest(trial)
-    return values
+    return searched_values(cfg, lambda p: p.suggest(trial))
 
 
 def scale_options(cfg):
