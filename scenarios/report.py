@@ -32,6 +32,14 @@ in 100 m steps, DIR/channel-pdr.csv in the recorded 25 m bins with the loss caus
 interval; DIR/channel-cbr.csv and DIR/intent-age.csv: the busy ratio and Intent age
 histograms (rows cbr_hist, intent_age_hist), pooled shares per bin with their intervals.
 
+Where the runs record the separation rule (runs.checks_separated, schema 7), a second table
+says what it held back, per configuration: the share of trigger checks it skipped, of those
+the share that would have fired (runs.triggers_blocked, with CountBlocked; else -), how long
+the coordinations that ended lasted from trigger to end, successful and unsuccessful (mean
+seconds; in heard separation mode a coordination keeps its zone for up to HeardLifetime more),
+and how many were in progress at once on the road (mean over the measured period: the sum of
+their durations, cut at its end, over its length).
+
 Plots, PNG and PDF, one figure per file, 3.5 in wide (a paper column), 95 % intervals as
 error bars:
   successful-percent-<scenario>, successful-per-veh-h-<scenario>  against the swept axis
@@ -172,7 +180,45 @@ def load_groups(con):
              "'success' AND actual_lc_time_s IS NOT NULL AND run_id IN (%s)"
              % ",".join("?" * len(ids)))
         g["offsets"] = sorted(v[0] for v in con.execute(q, ids))
+        g["zones"] = load_zone_times(con, g["runs"])
     return groups
+
+
+def columns(con, table):
+    return {r[1] for r in con.execute("PRAGMA table_info(%s)" % table)}
+
+
+def load_zone_times(con, runs):
+    """What the separation rule did in these runs, or None if the database does not record it:
+    {"checks", "skipped", "blocked" (None unless every run counted it), "successful" and
+    "unsuccessful": (count, summed duration [s]), "busy": coordinations in progress, summed
+    over the measured seconds, "measured": measured seconds}."""
+    need_runs = {"trigger_checks", "checks_separated", "triggers_blocked", "warmup_s",
+                 "duration_s"}
+    if not need_runs <= columns(con, "runs") or not {"trigger_time_s", "end_time_s"} <= columns(
+            con, "coordinations"):
+        return None
+    if any(r["checks_separated"] is None or r["trigger_checks"] is None for r in runs):
+        return None
+    z = {"checks": sum(r["trigger_checks"] for r in runs),
+         "skipped": sum(r["checks_separated"] for r in runs),
+         "blocked": (None if any(r["triggers_blocked"] is None for r in runs)
+                     else sum(r["triggers_blocked"] for r in runs)),
+         "successful": (0, 0.0), "unsuccessful": (0, 0.0), "busy": 0.0,
+         "measured": sum(r["duration_s"] for r in runs)}
+    for r in runs:
+        end = r["warmup_s"] + r["duration_s"]
+        for success, n, total, busy in con.execute(
+                "SELECT outcome = 'success', count(*), sum(end_time_s - trigger_time_s), "
+                "sum(min(coalesce(end_time_s, ?), ?) - trigger_time_s) FROM coordinations "
+                "WHERE run_id = ? GROUP BY outcome = 'success', outcome = 'in_progress'",
+                (end, end, r["run_id"])):
+            z["busy"] += busy or 0.0
+            if total is None:  # in progress: no end, only in the busy time
+                continue
+            key = "successful" if success else "unsuccessful"
+            z[key] = (z[key][0] + n, z[key][1] + total)
+    return z
 
 
 # Options whose default is another option's value: {option: the option it follows}.
@@ -277,6 +323,7 @@ def summarize(groups):
             "offset_p10": percentile(offsets, 0.1), "offset_p50": percentile(offsets, 0.5),
             "offset_p90": percentile(offsets, 0.9),
             "seeds": " ".join(str(r["run"]) for r in runs),
+            **zone_figures(g.get("zones")),
             "module_versions": " ".join(sorted({r["module_version"] for r in runs})),
         }
         pub = PUBLISHED.get((float(first["density"]), first["predictor"]))
@@ -288,6 +335,51 @@ def summarize(groups):
     rows.sort(key=lambda r: (r["scenario"] != "no-obstacle", r["scenario"], r["density"],
                              PREDICTOR_ORDER.get(r["predictor"], 9), r["predictor"], r["variant"]))
     return rows
+
+
+def zone_figures(z):
+    """The separation table's figures of one group (None where not recorded)."""
+    out = dict.fromkeys(ZONE_FIELDS)
+    if z is None:
+        return out
+    if z["checks"]:
+        out["checks_skipped_share"] = z["skipped"] / z["checks"]
+    if z["blocked"] is not None and z["skipped"]:
+        out["skipped_would_fire_share"] = z["blocked"] / z["skipped"]
+    for key in ("successful", "unsuccessful"):
+        n, total = z[key]
+        if n:
+            out["duration_%s_s" % key] = total / n
+    if z["measured"]:
+        out["in_progress_mean"] = z["busy"] / z["measured"]
+    return out
+
+
+ZONE_FIELDS = ["checks_skipped_share", "skipped_would_fire_share", "duration_successful_s",
+               "duration_unsuccessful_s", "in_progress_mean"]
+
+
+def zones_markdown(rows):
+    out = ["### separation rule", "",
+           "| scenario | density | predictor | variant | checks skipped | of those, would fire "
+           "| duration successful [s] | duration unsuccessful [s] | in progress at once |",
+           "|" + "---|" * 9]
+    for r in rows:
+        if r["checks_skipped_share"] is None:
+            continue
+        out.append("| " + " | ".join([
+            r["scenario"], "%g" % r["density"], r["predictor"], r["variant"] or "-",
+            fmt(None if r["checks_skipped_share"] is None else 100 * r["checks_skipped_share"])
+            + " %",
+            "-" if r["skipped_would_fire_share"] is None else
+            fmt(100 * r["skipped_would_fire_share"]) + " %",
+            fmt(r["duration_successful_s"], digits=2), fmt(r["duration_unsuccessful_s"], digits=2),
+            fmt(r["in_progress_mean"], digits=2)]) + " |")
+    out.append("")
+    out.append("Shares of the runs' trigger checks (whole runs, warm-up included); durations from "
+               "trigger to end of the coordinations that ended; in progress: mean number at once "
+               "over the measured period.")
+    return "\n".join(out) + "\n"
 
 
 def fmt(value, ci=None, digits=1):
@@ -350,7 +442,7 @@ CSV_FIELDS = ["scenario", "density", "predictor", "variant", "config_id", "runs"
               "negotiation_failed_per_veh_h", "execution_failed_per_veh_h", "percent_successful",
               "percent_successful_ci", "percent_unsuccessful", "offset_p10", "offset_p50",
               "offset_p90", "published_successful_per_veh_h", "published_unsuccessful_per_veh_h",
-              "published_percent_successful", "module_versions"]
+              "published_percent_successful", "module_versions"] + ZONE_FIELDS
 
 
 def write_csv(rows, path):
@@ -858,6 +950,8 @@ def report(db, out_dir, plots=True):
     finally:
         con.close()
     text = markdown(rows, ignored)
+    if any(r["checks_skipped_share"] is not None for r in rows):
+        text += "\n" + zones_markdown(rows)
     if any(c["bins"] for c in channel):
         text += "\n" + channel_markdown(channel)
     os.makedirs(out_dir, exist_ok=True)

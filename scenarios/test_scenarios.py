@@ -184,6 +184,7 @@ class ReportNumbers(unittest.TestCase):
         self.assertIn("57.3 |", self.text)
         self.assertIn("### obstacle", self.text)
         self.assertIn("2 runs not complete ignored", self.text)
+        self.assertNotIn("separation rule", self.text, "no such columns: no such table")
         with open(self.files[1]) as f:
             rows = {r["config_id"]: r for r in csv.DictReader(f)}
         self.assertAlmostEqual(float(rows["A"]["percent_successful"]), 100 * 160 / 262)
@@ -198,6 +199,71 @@ class ReportNumbers(unittest.TestCase):
         self.assertAlmostEqual(report.t975(10 ** 9), 1.960, places=3)
         with self.assertRaises(ValueError):
             report.t975(0)
+
+
+class ReportSeparation(unittest.TestCase):
+    """The separation table from runs that record the rule (schema 7 columns)."""
+
+    SCHEMA = """
+    CREATE TABLE runs (run_id TEXT PRIMARY KEY, config_id TEXT, scenario TEXT, density REAL,
+        predictor TEXT, seed INTEGER, run INTEGER, vehicle_hours REAL, module_version TEXT,
+        parameters TEXT, started_at TEXT, status TEXT, warmup_s REAL, duration_s REAL,
+        trigger_checks INTEGER, checks_separated INTEGER, triggers_blocked INTEGER);
+    CREATE TABLE coordinations (run_id TEXT, coordination_id INTEGER, outcome TEXT,
+        reason TEXT, intended_lc_time_s REAL, actual_lc_time_s REAL, trigger_time_s REAL,
+        end_time_s REAL, PRIMARY KEY (run_id, coordination_id));
+    PRAGMA user_version = 7;
+    """
+
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.db = os.path.join(self.tmp.name, "outcomes.db")
+        con = sqlite3.connect(self.db)
+        con.executescript(self.SCHEMA)
+        runs = [("z1", "Z", 1, 1000, 800, 40), ("z2", "Z", 2, 1000, 600, 20),
+                ("y1", "Y", 1, 500, 100, None)]
+        for run_id, cid, run, checks, skipped, blocked in runs:
+            params = {"options": {"scenario": "no-obstacle", "density": "15",
+                                  "predictor": "baseline", "x": cid},
+                      "global": {"RngRun": str(run)}}
+            con.execute("INSERT INTO runs VALUES (?, ?, 'no-obstacle', 15, 'baseline', 1, ?, "
+                        "10, '0.1', ?, 't0', 'complete', 100, 100, ?, ?, ?)",
+                        (run_id, cid, run, json.dumps(params), checks, skipped, blocked))
+        # (run, outcome, trigger, end): z1 two successes of 1 and 2 s, a failure of 5 s and
+        # one in progress from 190 s (10 s to the end of the measured period); z2 a failure
+        # of 1 s; y1 a success of 4 s.
+        coords = [("z1", "success", 110, 111), ("z1", "success", 150, 152),
+                  ("z1", "execution_failed", 120, 125), ("z1", "in_progress", 190, None),
+                  ("z2", "negotiation_failed", 130, 131), ("y1", "success", 100, 104)]
+        for k, (run_id, outcome, t0, t1) in enumerate(coords):
+            con.execute("INSERT INTO coordinations VALUES (?, ?, ?, 'r', NULL, NULL, ?, ?)",
+                        (run_id, k, outcome, t0, t1))
+        con.commit()
+        con.close()
+        self.rows, self.text, _ = report.report(self.db, os.path.join(self.tmp.name, "r"),
+                                                plots=False)
+        self.by = {r["config_id"]: r for r in self.rows}
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def test_figures(self):
+        z = self.by["Z"]
+        self.assertAlmostEqual(z["checks_skipped_share"], 1400 / 2000)
+        self.assertAlmostEqual(z["skipped_would_fire_share"], 60 / 1400)
+        self.assertAlmostEqual(z["duration_successful_s"], 1.5)
+        self.assertAlmostEqual(z["duration_unsuccessful_s"], 3.0)  # both kinds of failure
+        # 1 + 2 + 5 + 10 (censored at 200 s) + 1 coordination-seconds over 200 s.
+        self.assertAlmostEqual(z["in_progress_mean"], 19 / 200)
+
+    def test_not_counted_and_table(self):
+        y = self.by["Y"]
+        self.assertIsNone(y["skipped_would_fire_share"], "triggers_blocked NULL: not counted")
+        self.assertIsNone(y["duration_unsuccessful_s"])
+        self.assertAlmostEqual(y["in_progress_mean"], 0.04)
+        self.assertIn("### separation rule", self.text)
+        self.assertIn("| 70.0 % | 4.3 % | 1.50 | 3.00 | 0.10 |", self.text)
+        self.assertIn("| 20.0 % | - | 4.00 | - | 0.04 |", self.text)
 
 
 class Statistics(unittest.TestCase):
