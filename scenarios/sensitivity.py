@@ -12,7 +12,8 @@ and the percentage successful, each as the mean over the runs with a 95 % confid
   scenarios/sensitivity.py --runs 1 2 3 --duration 300 --variants default neighbours-extended
 
 --list prints the variants. Results are also appended, one line per run, to --log (TSV), so an
-interrupted study keeps what it measured and --resume skips the runs already there.
+interrupted study keeps what it measured and --resume skips the runs already there; --report
+prints the table from the log alone and runs nothing (each cell over the runs the log has).
 """
 
 import argparse
@@ -129,6 +130,9 @@ def main():
     p.add_argument("--profile", default="optimized", choices=["default", "optimized"])
     p.add_argument("--log", default="sensitivity.tsv")
     p.add_argument("--resume", action="store_true")
+    p.add_argument("--report", action="store_true",
+                   help="print the table from --log alone, running nothing (a cell shows the "
+                        "runs the log has; cells without any are left out)")
     p.add_argument("--list", action="store_true")
     args = p.parse_args()
     if args.list:
@@ -140,9 +144,11 @@ def main():
         sys.exit("sensitivity: unknown variant(s) %s (see --list)" % ", ".join(unknown))
     if args.duration <= 0 or args.warmup < 0 or not args.runs:
         sys.exit("sensitivity: --duration must be > 0, --warmup >= 0, and give --runs")
-    exe = program(args.profile)
+    if args.report and not os.path.exists(args.log):
+        sys.exit("sensitivity: --report: no log %s" % args.log)
+    exe = None if args.report else program(args.profile)
     done = {}
-    if args.resume and os.path.exists(args.log):
+    if (args.resume or args.report) and os.path.exists(args.log):
         with open(args.log) as f:
             for line in f:
                 c = line.rstrip("\n").split("\t")
@@ -151,8 +157,8 @@ def main():
                     done[key] = dict(zip(["count", "ok", "failed", "percent", "overlaps",
                                           "vehicles"], map(float, c[7:13])))
     new_log = not os.path.exists(args.log)
-    log = open(args.log, "a")
-    if new_log:
+    log = open(os.devnull if args.report else args.log, "a")
+    if new_log and not args.report:
         log.write("variant\tscenario\tdensity\tpredictor\trun\tduration\twarmup\tcoordinations"
                   "\tok_per_vh\tfailed_per_vh\tpercent\toverlaps\tvehicles\n")
     print("| variant | density | predictor | runs | coordinations | successful /veh/h "
@@ -171,6 +177,8 @@ def main():
                     if key in done:
                         cells.append(done[key])
                         continue
+                    if args.report:
+                        continue
                     v = run_one(exe, args, options, args.scenario, density, predictor, rng)
                     cells.append(v)
                     log.write("%s\t%s\t%g\t%s\t%d\t%g\t%g\t%d\t%.4f\t%.4f\t%.2f\t%d\t%d\n" % (
@@ -178,6 +186,8 @@ def main():
                         args.warmup, v["count"], v["ok"], v["failed"], v["percent"],
                         v["overlaps"], v["vehicles"]))
                     log.flush()
+                if not cells:
+                    continue
                 ok = interval([c["ok"] for c in cells])
                 failed = interval([c["failed"] for c in cells])
                 percent = interval([c["percent"] for c in cells])

@@ -266,6 +266,40 @@ class ReportSeparation(unittest.TestCase):
         self.assertIn("| 20.0 % | - | 4.00 | - | 0.04 |", self.text)
 
 
+class SensitivityReport(unittest.TestCase):
+    """sensitivity.py --report: the table from the log alone, running nothing."""
+
+    def test_report_from_log(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            log = os.path.join(tmp, "s.tsv")
+            with open(log, "w") as f:
+                f.write("variant\tscenario\tdensity\tpredictor\trun\tduration\twarmup\t"
+                        "coordinations\tok_per_vh\tfailed_per_vh\tpercent\toverlaps\tvehicles\n")
+                for run, ok, pct in ((1, 10.0, 60.0), (2, 12.0, 62.0), (3, 14.0, 64.0)):
+                    f.write("default\tno-obstacle\t15\tbaseline\t%d\t200\t120\t100\t%.4f\t"
+                            "5.0000\t%.2f\t0\t450\n" % (run, ok, pct))
+                # Another duration: not this study's run.
+                f.write("default\tno-obstacle\t15\tintent\t1\t300\t120\t9\t1\t1\t50\t0\t450\n")
+            out = subprocess.run(
+                [sys.executable, os.path.join(HERE, "sensitivity.py"), "--report", "--log", log,
+                 "--duration", "200", "--densities", "15", "--variants", "default"],
+                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True,
+                cwd=tmp)
+            self.assertEqual(out.returncode, 0, out.stdout)
+            # mean 12, sd 2: t(0.975, 2) 4.303 x 2 / sqrt(3) = 4.97
+            self.assertIn("| default | 15 | baseline | 3 | 300 | 12.0 ± 5.0 | 5.0 ± 0.0 "
+                          "| 62.0 ± 5.0 | 0 |", out.stdout)
+            self.assertNotIn("intent", out.stdout, "no run of this duration: no row")
+            with open(log) as f:
+                self.assertEqual(len(f.readlines()), 5, "the log is left as it was")
+            missing = subprocess.run(
+                [sys.executable, os.path.join(HERE, "sensitivity.py"), "--report", "--log",
+                 os.path.join(tmp, "none.tsv")], stdout=subprocess.PIPE,
+                stderr=subprocess.STDOUT, universal_newlines=True, cwd=tmp)
+            self.assertNotEqual(missing.returncode, 0)
+            self.assertIn("no log", missing.stdout)
+
+
 class Statistics(unittest.TestCase):
     """The pooled ratio estimator and the percentiles, by hand on tiny samples."""
 
