@@ -170,6 +170,7 @@ def load_groups(con):
         " FROM runs r WHERE r.status = 'complete'"
         " ORDER BY r.scenario, r.density, r.predictor, r.config_id, r.seed, r.run").fetchall()
     groups = {}
+    zones = records_separation(con)
     for r in runs:
         key = (r["config_id"],) + tuple(sorted(radio_of(r).items(), key=lambda kv: kv[0]))
         g = groups.setdefault(key, {"runs": [], "offsets": [], "config_id": r["config_id"]})
@@ -180,24 +181,22 @@ def load_groups(con):
              "'success' AND actual_lc_time_s IS NOT NULL AND run_id IN (%s)"
              % ",".join("?" * len(ids)))
         g["offsets"] = sorted(v[0] for v in con.execute(q, ids))
-        g["zones"] = load_zone_times(con, g["runs"])
+        g["zones"] = load_zone_times(con, g["runs"]) if zones else None
     return groups
 
 
-def columns(con, table):
-    return {r[1] for r in con.execute("PRAGMA table_info(%s)" % table)}
+def records_separation(con):
+    """Whether the database has the columns of the separation table (schema 7)."""
+    return ({"trigger_checks", "checks_separated", "triggers_blocked", "warmup_s",
+             "duration_s"} <= set(outcomes.columns(con, "runs"))
+            and {"trigger_time_s", "end_time_s"} <= set(outcomes.columns(con, "coordinations")))
 
 
 def load_zone_times(con, runs):
-    """What the separation rule did in these runs, or None if the database does not record it:
+    """What the separation rule did in these runs, or None if a run does not record it:
     {"checks", "skipped", "blocked" (None unless every run counted it), "successful" and
     "unsuccessful": (count, summed duration [s]), "busy": coordinations in progress, summed
     over the measured seconds, "measured": measured seconds}."""
-    need_runs = {"trigger_checks", "checks_separated", "triggers_blocked", "warmup_s",
-                 "duration_s"}
-    if not need_runs <= columns(con, "runs") or not {"trigger_time_s", "end_time_s"} <= columns(
-            con, "coordinations"):
-        return None
     if any(r["checks_separated"] is None or r["trigger_checks"] is None for r in runs):
         return None
     z = {"checks": sum(r["trigger_checks"] for r in runs),
@@ -369,8 +368,7 @@ def zones_markdown(rows):
             continue
         out.append("| " + " | ".join([
             r["scenario"], "%g" % r["density"], r["predictor"], r["variant"] or "-",
-            fmt(None if r["checks_skipped_share"] is None else 100 * r["checks_skipped_share"])
-            + " %",
+            fmt(100 * r["checks_skipped_share"]) + " %",
             "-" if r["skipped_would_fire_share"] is None else
             fmt(100 * r["skipped_would_fire_share"]) + " %",
             fmt(r["duration_successful_s"], digits=2), fmt(r["duration_unsuccessful_s"], digits=2),
