@@ -174,6 +174,7 @@ set(intent_sharing_test_sources
     test/channel-metrics-test-suite.cc
     test/penetration-test-suite.cc
     test/perception-test-suite.cc
+    test/shadow-predictor-test-suite.cc
 )
 
 build_lib(

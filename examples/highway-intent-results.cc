@@ -229,6 +229,16 @@ HighwayIntentResults::Collect()
     m_results.blocked = coordination->GetCountBlocked()
                             ? static_cast<int64_t>(coordination->GetCounters().blocked)
                             : -1;
+    if (coordination->GetShadowPredictor() != CoordinationController::NONE)
+    {
+        const CoordinationController::ShadowCounters& sc = coordination->GetShadowCounters();
+        m_results.shadow.predictor =
+            CoordinationController::PredictorName(coordination->GetShadowPredictor());
+        m_results.shadow.both = sc.both;
+        m_results.shadow.runOnly = sc.runOnly;
+        m_results.shadow.shadowOnly = sc.shadowOnly;
+        m_results.shadow.neither = sc.neither;
+    }
     m_results.simulatedEvents = Simulator::GetEventCount();
     m_results.overlaps = traffic->GetOverlapCount();
     m_results.wallSeconds = m_scenario.GetProgress().Elapsed();
@@ -413,6 +423,38 @@ HighwayIntentResults::PrintCounters(std::ostream& os) const
         os << ", of which would have fired " << m_results.blocked;
     }
     os << "\n";
+    if (!m_results.shadow.predictor.empty())
+    {
+        const OutcomeDatabase::Results::Shadow& sh = m_results.shadow;
+        os << "shadow " << sh.predictor << " on the same checks (since the start): both fired "
+           << sh.both << ", only the run's " << sh.runOnly << ", only the shadow's "
+           << sh.shadowOnly << ", neither " << sh.neither << "\n";
+        os << "coordinations after the warm-up by the shadow's decision (ended, % successful):";
+        for (auto a : {CoordinationRecord::SHADOW_SAME,
+                       CoordinationRecord::SHADOW_EARLIER,
+                       CoordinationRecord::SHADOW_LATER,
+                       CoordinationRecord::SHADOW_OTHER,
+                       CoordinationRecord::SHADOW_NOT_FIRED})
+        {
+            uint32_t n = 0;
+            uint32_t ok = 0;
+            for (const CoordinationRecord& r : m_results.coordinations)
+            {
+                if (r.shadow == a && r.IsEnded())
+                {
+                    ++n;
+                    ok += r.outcome == CoordinationRecord::SUCCESSFUL;
+                }
+            }
+            os << " " << CoordinationRecord::ShadowAgreementName(a) << " " << n;
+            if (n > 0)
+            {
+                os << std::fixed << std::setprecision(1) << " (" << 100.0 * ok / n << " %)"
+                   << std::defaultfloat;
+            }
+        }
+        os << "\n";
+    }
     // The measured part's cost: simulated seconds per wall-clock (CPU) second.
     const HighwayIntentScenario::Progress& progress = m_scenario.GetProgress();
     const double cpuTotal = HighwayIntentScenario::Progress::Cpu();

@@ -19,7 +19,7 @@ import sys
 # Tables that hold rows of a run, keyed by run_id ("runs" last when deleting, first when copying).
 RUN_TABLES = ["runs", "coordinations", "messages", "message_ignored", "intent_delivery", "lanes",
               "latency", "vehicles", "fleet",
-              "channel_metrics"]
+              "channel_metrics", "shadow_checks", "shadow_decisions"]
 STATUSES = ("running", "complete", "failed")
 
 
@@ -114,8 +114,15 @@ def merge(target, sources, progress=None):
                 if schema_version(con, "src") != version:
                     raise OutcomeError("%s: schema version %d, %s has %d" % (
                         path, schema_version(con, "src"), target, version))
-                # Tables of the schema (channel_metrics is new in version 4).
-                tables = [t for t in RUN_TABLES if columns(con, t) or columns(con, t, "src")]
+                # Tables of the schema (channel_metrics is new in version 4). A table that
+                # was added within a version (the shadow tables) may be missing on either
+                # side: the source's is created here, a missing one has no rows to copy.
+                for t in RUN_TABLES:
+                    if columns(con, t, "src") and not columns(con, t):
+                        sql = con.execute("SELECT sql FROM src.sqlite_master WHERE type = "
+                                          "'table' AND name = ?", (t,)).fetchone()[0]
+                        con.execute(sql)
+                tables = [t for t in RUN_TABLES if columns(con, t, "src")]
                 for t in tables:
                     if columns(con, t, "src") != columns(con, t):
                         raise OutcomeError("%s: table %s differs from %s's" % (path, t, target))
@@ -128,7 +135,7 @@ def merge(target, sources, progress=None):
                         if have and have[0] == "complete" and status != "complete":
                             skipped += 1
                             continue
-                        for t in reversed(tables):
+                        for t in reversed([t for t in RUN_TABLES if columns(con, t)]):
                             con.execute("DELETE FROM %s WHERE run_id = ?" % t, (run_id,))
                         for t in tables:
                             cols = ", ".join(columns(con, t))

@@ -171,6 +171,7 @@ def load_groups(con):
         " ORDER BY r.scenario, r.density, r.predictor, r.config_id, r.seed, r.run").fetchall()
     groups = {}
     zones = records_separation(con)
+    shadows = bool(outcomes.columns(con, "shadow_checks"))
     for r in runs:
         key = (r["config_id"],) + tuple(sorted(radio_of(r).items(), key=lambda kv: kv[0]))
         g = groups.setdefault(key, {"runs": [], "offsets": [], "config_id": r["config_id"]})
@@ -182,7 +183,87 @@ def load_groups(con):
              % ",".join("?" * len(ids)))
         g["offsets"] = sorted(v[0] for v in con.execute(q, ids))
         g["zones"] = load_zone_times(con, g["runs"]) if zones else None
+        g["shadow"] = load_shadow(con, g["runs"]) if shadows else None
     return groups
+
+
+def load_shadow(con, runs):
+    """The shadow predictor's agreement in these runs, or None unless every run has one (the
+    same): {"predictor", "both", "run_only", "shadow_only", "neither" (checks, whole runs),
+    "by": {agreement: (ended coordinations, successful ones)} (after the warm-up)}."""
+    ids = [r["run_id"] for r in runs]
+    marks = ",".join("?" * len(ids))
+    checks = con.execute("SELECT predictor, sum(both_fired), sum(run_only), sum(shadow_only), "
+                         "sum(neither), count(*) FROM shadow_checks WHERE run_id IN (%s) "
+                         "GROUP BY predictor" % marks, ids).fetchall()
+    if len(checks) != 1 or checks[0][5] != len(ids):
+        return None
+    predictor, both, run_only, shadow_only, neither, _ = checks[0]
+    by = {a: (0, 0) for a in SHADOW_AGREEMENTS}
+    for agreement, n, ok in con.execute(
+            "SELECT s.agreement, count(*), sum(c.outcome = 'success') FROM shadow_decisions s "
+            "JOIN coordinations c ON c.run_id = s.run_id AND c.coordination_id = "
+            "s.coordination_id WHERE s.run_id IN (%s) AND c.outcome != 'in_progress' "
+            "GROUP BY s.agreement" % marks, ids):
+        by[agreement] = (n, ok)
+    return {"predictor": predictor, "both": both, "run_only": run_only,
+            "shadow_only": shadow_only, "neither": neither, "by": by}
+
+
+# The shadow's decisions on the check that started a coordination (shadow_decisions).
+SHADOW_AGREEMENTS = ["same", "earlier", "later", "other", "not-fired"]
+SHADOW_FIELDS = (["shadow_predictor", "shadow_run_only_share", "shadow_only_share"]
+                 + ["shadow_%s_%s" % (a.replace("-", "_"), k) for a in SHADOW_AGREEMENTS
+                    for k in ("coordinations", "percent_successful")])
+
+
+def shadow_figures(s):
+    """The shadow table's figures of one group (None where not recorded)."""
+    out = dict.fromkeys(SHADOW_FIELDS)
+    if s is None:
+        return out
+    out["shadow_predictor"] = s["predictor"]
+    fired = s["both"] + s["run_only"]
+    if fired:
+        out["shadow_run_only_share"] = s["run_only"] / fired
+    if s["both"] + s["shadow_only"]:
+        out["shadow_only_share"] = s["shadow_only"] / (s["both"] + s["shadow_only"])
+    for a in SHADOW_AGREEMENTS:
+        n, ok = s["by"][a]
+        key = "shadow_%s_" % a.replace("-", "_")
+        out[key + "coordinations"] = n
+        out[key + "percent_successful"] = 100.0 * ok / n if n else None
+    return out
+
+
+def shadow_markdown(rows):
+    out = ["### shadow predictor", "",
+           "| scenario | density | predictor | variant | shadow | run's triggers the shadow "
+           "does not fire | shadow's triggers the run does not fire | "
+           + " | ".join("%s: coordinations (%% successful)" % a for a in SHADOW_AGREEMENTS)
+           + " |",
+           "|" + "---|" * (6 + len(SHADOW_AGREEMENTS))]
+    for r in rows:
+        if r["shadow_predictor"] is None:
+            continue
+        cells = [r["scenario"], "%g" % r["density"], r["predictor"], r["variant"] or "-",
+                 r["shadow_predictor"],
+                 "-" if r["shadow_run_only_share"] is None else
+                 fmt(100 * r["shadow_run_only_share"]) + " %",
+                 "-" if r["shadow_only_share"] is None else
+                 fmt(100 * r["shadow_only_share"]) + " %"]
+        for a in SHADOW_AGREEMENTS:
+            key = "shadow_%s_" % a.replace("-", "_")
+            n = r[key + "coordinations"]
+            pct = r[key + "percent_successful"]
+            cells.append("%d" % n + ("" if pct is None else " (%s %%)" % fmt(pct)))
+        out.append("| " + " | ".join(cells) + " |")
+    out.append("")
+    out.append("The shadow's trigger on the very checks the run's trigger made (whole runs); "
+               "coordinations after the warm-up that ended, by what the shadow decided on the "
+               "check that started them: the same lane, RV and intended time, an earlier or a "
+               "later intended time, another lane or RV, or no trigger.")
+    return "\n".join(out) + "\n"
 
 
 def records_separation(con):
@@ -323,6 +404,7 @@ def summarize(groups):
             "offset_p90": percentile(offsets, 0.9),
             "seeds": " ".join(str(r["run"]) for r in runs),
             **zone_figures(g.get("zones")),
+            **shadow_figures(g.get("shadow")),
             "module_versions": " ".join(sorted({r["module_version"] for r in runs})),
         }
         pub = PUBLISHED.get((float(first["density"]), first["predictor"]))
@@ -440,7 +522,7 @@ CSV_FIELDS = ["scenario", "density", "predictor", "variant", "config_id", "runs"
               "negotiation_failed_per_veh_h", "execution_failed_per_veh_h", "percent_successful",
               "percent_successful_ci", "percent_unsuccessful", "offset_p10", "offset_p50",
               "offset_p90", "published_successful_per_veh_h", "published_unsuccessful_per_veh_h",
-              "published_percent_successful", "module_versions"] + ZONE_FIELDS
+              "published_percent_successful", "module_versions"] + ZONE_FIELDS + SHADOW_FIELDS
 
 
 def write_csv(rows, path):
@@ -950,6 +1032,8 @@ def report(db, out_dir, plots=True):
     text = markdown(rows, ignored)
     if any(r["checks_skipped_share"] is not None for r in rows):
         text += "\n" + zones_markdown(rows)
+    if any(r["shadow_predictor"] is not None for r in rows):
+        text += "\n" + shadow_markdown(rows)
     if any(c["bins"] for c in channel):
         text += "\n" + channel_markdown(channel)
     os.makedirs(out_dir, exist_ok=True)

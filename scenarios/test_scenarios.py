@@ -266,6 +266,69 @@ class ReportSeparation(unittest.TestCase):
         self.assertIn("| 20.0 % | - | 4.00 | - | 0.04 |", self.text)
 
 
+SHADOW_SCHEMA = """
+CREATE TABLE shadow_checks (run_id TEXT PRIMARY KEY, predictor TEXT, both_fired INTEGER,
+    run_only INTEGER, shadow_only INTEGER, neither INTEGER);
+CREATE TABLE shadow_decisions (run_id TEXT, coordination_id INTEGER, agreement TEXT,
+    intended_lc_time_s REAL, PRIMARY KEY (run_id, coordination_id));
+"""
+
+
+def add_shadow(path, run_id, counts, agreements):
+    """Adds shadow tables (if missing) and a run's rows: counts (both, run_only, shadow_only,
+    neither), agreements by coordination_id."""
+    con = sqlite3.connect(path)
+    with con:
+        if not outcomes.columns(con, "shadow_checks"):
+            con.executescript(SHADOW_SCHEMA)
+        con.execute("INSERT INTO shadow_checks VALUES (?, 'intent', ?, ?, ?, ?)",
+                    (run_id,) + tuple(counts))
+        for cid, a in agreements.items():
+            con.execute("INSERT INTO shadow_decisions VALUES (?, ?, ?, NULL)", (run_id, cid, a))
+    con.close()
+
+
+class ReportShadow(unittest.TestCase):
+    """The shadow predictor's table: pooled check counts, and the success of the
+    coordinations by the shadow's decision, over the runs of a group; none where a run has
+    no shadow."""
+
+    def test_table(self):
+        runs = [dict(run_id="a1", config="A", scenario="no-obstacle", density=15.0,
+                     predictor="intent-v2x", run=1, vh=10.0, status="complete",
+                     success=[0.0, 0.0, 0.0], negotiation=0, execution=2, in_progress=1),
+                dict(run_id="a2", config="A", scenario="no-obstacle", density=15.0,
+                     predictor="intent-v2x", run=2, vh=10.0, status="complete",
+                     success=[0.0], negotiation=1, execution=0),
+                dict(run_id="b1", config="B", scenario="no-obstacle", density=15.0,
+                     predictor="baseline", run=1, vh=10.0, status="complete",
+                     success=[0.0], negotiation=0, execution=0)]
+        with tempfile.TemporaryDirectory() as tmp:
+            db = os.path.join(tmp, "o.db")
+            make_db(db, runs)
+            # a1: ids 0-2 successful, 3-4 failed, 5 in progress; a2: 0 successful, 1 failed.
+            add_shadow(db, "a1", (4, 2, 3, 100), {0: "same", 1: "same", 2: "later",
+                                                  3: "not-fired", 4: "later", 5: "not-fired"})
+            add_shadow(db, "a2", (1, 1, 0, 50), {0: "same", 1: "not-fired"})
+            rows, text, _ = report.report(db, os.path.join(tmp, "r"), plots=False)
+        by = {r["config_id"]: r for r in rows}
+        a = by["A"]
+        self.assertEqual(a["shadow_predictor"], "intent")
+        self.assertAlmostEqual(a["shadow_run_only_share"], 3 / 8)
+        self.assertAlmostEqual(a["shadow_only_share"], 3 / 8)
+        self.assertEqual(a["shadow_same_coordinations"], 3)
+        self.assertAlmostEqual(a["shadow_same_percent_successful"], 100.0)
+        self.assertEqual(a["shadow_later_coordinations"], 2)
+        self.assertAlmostEqual(a["shadow_later_percent_successful"], 50.0)
+        # The one in progress is left out.
+        self.assertEqual(a["shadow_not_fired_coordinations"], 2)
+        self.assertAlmostEqual(a["shadow_not_fired_percent_successful"], 0.0)
+        self.assertIsNone(a["shadow_earlier_percent_successful"])
+        self.assertIsNone(by["B"]["shadow_predictor"], "a run without a shadow")
+        self.assertIn("### shadow predictor", text)
+        self.assertEqual(text.count("| intent |"), 1, "one row, group A")
+
+
 class SensitivityReport(unittest.TestCase):
     """sensitivity.py --report: the table from the log alone, running nothing."""
 
@@ -949,6 +1012,29 @@ class Merge(unittest.TestCase):
             n = con.execute("SELECT count(*) FROM coordinations WHERE run_id = 'a1'").fetchone()
             con.close()
             self.assertEqual(n[0], 70)
+
+    def test_merge_tables_added_within_a_version(self):
+        # A run with the shadow tables and runs without them merge either way round; a run
+        # merged again without them loses its old shadow rows.
+        runs = study_runs()
+        with tempfile.TemporaryDirectory() as tmp:
+            old, new, out1, out2 = (os.path.join(tmp, n) for n in ("o.db", "n.db", "1.db", "2.db"))
+            make_db(old, [r for r in runs if r["config"] == "A"])
+            make_db(new, [r for r in runs if r["run_id"] == "b1"])
+            add_shadow(new, "b1", (1, 0, 0, 5), {0: "same"})
+            for out, order in ((out1, [old, new]), (out2, [new, old])):
+                outcomes.merge(out, order)
+                con = sqlite3.connect(out)
+                self.assertEqual(con.execute("SELECT count(*) FROM shadow_decisions").fetchone(),
+                                 (1,))
+                self.assertEqual(con.execute("SELECT count(*) FROM runs").fetchone(), (6,))
+                con.close()
+            again = os.path.join(tmp, "again.db")
+            make_db(again, [r for r in runs if r["run_id"] == "b1"])
+            outcomes.merge(out1, [again])
+            con = sqlite3.connect(out1)
+            self.assertEqual(con.execute("SELECT count(*) FROM shadow_checks").fetchone(), (0,))
+            con.close()
 
     def test_refuses_foreign_database(self):
         with tempfile.TemporaryDirectory() as tmp:

@@ -43,6 +43,24 @@ CoordinationController::GetTypeId()
                                           "intent",
                                           INTENT_V2X,
                                           "intent-v2x"))
+            .AddAttribute("ShadowPredictor",
+                          "A diagnostic: a second predictor evaluated on every trigger check "
+                          "the run's predictor evaluates, with its own trigger check; it "
+                          "changes nothing in the run, and each coordination records whether "
+                          "and when the shadow's trigger fired too (none: no shadow; intent "
+                          "reads the simulator's window, an oracle for intent-v2x)",
+                          EnumValue(NONE),
+                          MakeEnumAccessor(&CoordinationController::m_shadow),
+                          MakeEnumChecker(NONE,
+                                          "none",
+                                          BASELINE,
+                                          "baseline",
+                                          BASELINE_CA,
+                                          "baseline-ca",
+                                          INTENT,
+                                          "intent",
+                                          INTENT_V2X,
+                                          "intent-v2x"))
             .AddAttribute("DPred",
                           "intent and intent-v2x: window length ahead of the ego [m]",
                           DoubleValue(500.0),
@@ -207,6 +225,7 @@ CoordinationController::DoDispose()
 {
     m_traffic = nullptr;
     m_check.reset();
+    m_shadowCheck.reset();
     Object::DoDispose();
 }
 
@@ -234,6 +253,25 @@ CoordinationController::ParsePredictor(const std::string& name, Predictor& predi
         return false;
     }
     return true;
+}
+
+const char*
+CoordinationController::PredictorName(Predictor predictor)
+{
+    switch (predictor)
+    {
+    case BASELINE:
+        return "baseline";
+    case BASELINE_CA:
+        return "baseline-ca";
+    case INTENT:
+        return "intent";
+    case INTENT_V2X:
+        return "intent-v2x";
+    case NONE:
+        return "none";
+    }
+    return "unknown";
 }
 
 namespace
@@ -320,6 +358,12 @@ CoordinationController::Install(Ptr<HighwayTraffic> traffic)
                                                            m_rvDecelerationDuration.GetSeconds(),
                                                            m_laneChangeDuration.GetSeconds()),
                                              mc);
+    if (m_shadow != NONE)
+    {
+        m_shadowCheck =
+            std::make_unique<TriggerCheck>(m_check->GetTrigger().GetConfig(), m_check->GetConfig());
+    }
+    m_shadowCounters = ShadowCounters();
     ResetMessageStatistics();
 }
 
@@ -337,6 +381,15 @@ CoordinationController::GetPredictorConfig() const
     pc.edge = m_windowEdge;
     pc.rear = m_windowRear;
     pc.maxIntentAge = m_maxIntentAge.GetSeconds();
+    return pc;
+}
+
+PredictorSet::Config
+CoordinationController::GetShadowPredictorConfig() const
+{
+    NS_ABORT_MSG_IF(m_shadow == NONE, "CoordinationController: no ShadowPredictor");
+    PredictorSet::Config pc = GetPredictorConfig();
+    pc.kind = static_cast<PredictorSet::Kind>(m_shadow);
     return pc;
 }
 

@@ -50,6 +50,16 @@ class CoordinationController : public Object
         BASELINE_CA = 1, //!< constant estimated acceleration, nearest vehicles
         INTENT = 2,      //!< the traffic's own model on a dPred window (simulator's view)
         INTENT_V2X = 3,  //!< the Intents the ego received over the air
+        NONE = 4,        //!< no predictor (ShadowPredictor only)
+    };
+
+    /// How often the run's trigger and the shadow's fired on the same checks.
+    struct ShadowCounters
+    {
+        uint64_t both = 0;       //!< both fired
+        uint64_t runOnly = 0;    //!< only the run's predictor fired
+        uint64_t shadowOnly = 0; //!< only the shadow fired
+        uint64_t neither = 0;    //!< neither fired (the pre-filter's rejections included)
     };
 
     /// Which lane changes may trigger.
@@ -126,6 +136,36 @@ class CoordinationController : public Object
      */
     static bool ParsePredictor(const std::string& name, Predictor& predictor);
 
+    /// \param predictor a predictor \return its name (as the attributes spell it)
+    static const char* PredictorName(Predictor predictor);
+
+    /// \return the shadow predictor (NONE: no shadow)
+    Predictor GetShadowPredictor() const
+    {
+        return m_shadow;
+    }
+
+    /**
+     * \return the shadow's trigger check (null without a shadow): the same settings as the
+     * run's, its own counters, evaluated on the checks the run's trigger evaluates
+     */
+    TriggerCheck* GetShadowCheck()
+    {
+        return m_shadowCheck.get();
+    }
+
+    /// \return how often the run's trigger and the shadow's agreed (zero without a shadow)
+    ShadowCounters& GetShadowCounters()
+    {
+        return m_shadowCounters;
+    }
+
+    /// \return const access to the same
+    const ShadowCounters& GetShadowCounters() const
+    {
+        return m_shadowCounters;
+    }
+
     /// \return the traffic
     Ptr<HighwayTraffic> GetTraffic() const
     {
@@ -145,6 +185,9 @@ class CoordinationController : public Object
      * builds), from the attributes and the traffic's step (after Install)
      */
     PredictorSet::Config GetPredictorConfig() const;
+
+    /// \return the same settings for the shadow predictor (kind: the shadow's)
+    PredictorSet::Config GetShadowPredictorConfig() const;
 
     /// \return intent-v2x: the age beyond which an Intent is not used [s]
     double GetMaxIntentAge() const
@@ -187,12 +230,15 @@ class CoordinationController : public Object
     void DoDispose() override;
 
   private:
-    Ptr<HighwayTraffic> m_traffic;             //!< the traffic
-    std::unique_ptr<TriggerCheck> m_check;     //!< shared trigger check
-    std::vector<CoordinationRecord> m_records; //!< ended coordinations
-    MscmStatistics m_stats;                    //!< message counters
+    Ptr<HighwayTraffic> m_traffic;               //!< the traffic
+    std::unique_ptr<TriggerCheck> m_check;       //!< shared trigger check
+    std::unique_ptr<TriggerCheck> m_shadowCheck; //!< the shadow's trigger check (or null)
+    ShadowCounters m_shadowCounters;             //!< agreement of the two triggers
+    std::vector<CoordinationRecord> m_records;   //!< ended coordinations
+    MscmStatistics m_stats;                      //!< message counters
 
     Predictor m_predictor;         //!< predictor
+    Predictor m_shadow;            //!< shadow predictor (NONE: none)
     double m_dPred;                //!< window ahead [m]
     uint32_t m_behind;             //!< window vehicles behind per lane
     uint32_t m_historySamples;     //!< speed samples of baseline-ca

@@ -107,7 +107,8 @@ MscmApplication::GetTypeId()
                           "Whether the vehicle broadcasts Intents (its planned trajectory): "
                           "auto (over 802.11p always, so that every predictor loads the "
                           "channel alike; on the ideal channel, which has no load, only when "
-                          "the predictor is intent-v2x, the one that reads them), true or false",
+                          "the predictor or the ShadowPredictor is intent-v2x, the one that "
+                          "reads them), true or false",
                           EnumValue(INTENTS_AUTO),
                           MakeEnumAccessor(&MscmApplication::m_intentSending),
                           MakeEnumChecker(INTENTS_AUTO,
@@ -324,7 +325,8 @@ MscmApplication::StartApplication()
     m_sendIntents = m_intentSending == INTENTS_ALWAYS ||
                     (m_intentSending == INTENTS_AUTO &&
                      (m_transport->IsLoadedByMessages() ||
-                      m_controller->GetPredictor() == CoordinationController::INTENT_V2X));
+                      m_controller->GetPredictor() == CoordinationController::INTENT_V2X ||
+                      m_controller->GetShadowPredictor() == CoordinationController::INTENT_V2X));
     m_transport->SetReceiveCallback(MakeCallback(&MscmApplication::Receive, this));
     m_transport->Start();
 }
@@ -412,7 +414,17 @@ MscmApplication::CheckTrigger()
                                                        m_perception->GetEquipped());
     check.SetCounterfactual(false);
     m_fleet->SetCounterfactual(false);
-    if (separated || !d.fire)
+    if (separated)
+    {
+        return;
+    }
+    CoordinationRecord::ShadowAgreement agreement = CoordinationRecord::NO_SHADOW;
+    double shadowIntended = NAN;
+    if (TriggerCheck* shadow = m_controller->GetShadowCheck())
+    {
+        agreement = CheckShadow(*shadow, d, shadowIntended);
+    }
+    if (!d.fire)
     {
         return;
     }
@@ -427,9 +439,53 @@ MscmApplication::CheckTrigger()
     r.triggerPosition = w.GetPosition(i);
     r.intendedTime = d.intendedTime;
     r.completionTime = d.completionTime;
+    r.shadow = agreement;
+    r.shadowIntendedTime = shadowIntended;
     m_agent->Start(r, GetSelf(), now);
     m_fleet->NotifyStarted(m_agent->GetHostRecord());
     m_controller->NotifyStarted(m_agent->GetHostRecord());
+}
+
+CoordinationRecord::ShadowAgreement
+MscmApplication::CheckShadow(TriggerCheck& shadow,
+                             const LaneChangeTrigger::Decision& run,
+                             double& intendedTime)
+{
+    // The same check on the shadow's own predictor and trigger check: nothing of the run's
+    // state changes (its own scratch scene, counters and predictor instances).
+    const LaneChangeTrigger::Decision& s =
+        shadow.Check(m_perception->GetSensedView(),
+                     m_perception->GetSelfIndex(),
+                     m_traffic->GetStepper(),
+                     *m_fleet->GetShadowPredictorFor(*m_perception),
+                     m_perception->GetInputFor(*m_fleet->GetShadowPredictorFor(*m_perception)),
+                     m_perception->GetNeighbourModel(),
+                     m_perception->GetEquipped());
+    CoordinationController::ShadowCounters& c = m_controller->GetShadowCounters();
+    c.both += run.fire && s.fire;
+    c.runOnly += run.fire && !s.fire;
+    c.shadowOnly += !run.fire && s.fire;
+    c.neither += !run.fire && !s.fire;
+    intendedTime = s.fire ? s.intendedTime : NAN;
+    if (!s.fire)
+    {
+        return CoordinationRecord::SHADOW_NOT_FIRED;
+    }
+    if (s.targetLane != run.targetLane || s.rv != run.rv)
+    {
+        return CoordinationRecord::SHADOW_OTHER;
+    }
+    // Intended times are on the traffic's step grid: half a step tells them apart.
+    const double half = 0.5 * m_traffic->GetTimeStep().GetSeconds();
+    if (s.intendedTime < run.intendedTime - half)
+    {
+        return CoordinationRecord::SHADOW_EARLIER;
+    }
+    if (s.intendedTime > run.intendedTime + half)
+    {
+        return CoordinationRecord::SHADOW_LATER;
+    }
+    return CoordinationRecord::SHADOW_SAME;
 }
 
 void

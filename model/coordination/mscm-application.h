@@ -183,6 +183,18 @@ class MscmApplication : public Application, private MscmAgent::Actions
     void DoDispose() override;
 
   private:
+    /**
+     * \brief The shadow predictor's trigger on the check the run's trigger just made
+     * (counted in the controller's ShadowCounters).
+     * \param shadow the shadow's trigger check
+     * \param run the run's decision on this check
+     * \param intendedTime the shadow's intended lane-change time (NaN if it did not fire)
+     * \return how the shadow's decision compares with the run's
+     */
+    CoordinationRecord::ShadowAgreement CheckShadow(TriggerCheck& shadow,
+                                                    const LaneChangeTrigger::Decision& run,
+                                                    double& intendedTime);
+
     void StartApplication() override;
     void StopApplication() override;
 

@@ -54,6 +54,7 @@ MscmFleet::DoDispose()
     m_traffic = nullptr;
     m_apps.clear();
     m_predictors.reset();
+    m_shadow.reset();
     Object::DoDispose();
 }
 
@@ -74,6 +75,11 @@ MscmFleet::Install(Ptr<CoordinationController> controller)
             m_controller->GetStatistics().AddIntentAge(age);
         }
     });
+    if (controller->GetShadowPredictor() != CoordinationController::NONE)
+    {
+        m_shadow = std::make_unique<PredictorSet>(m_traffic->GetStepper(),
+                                                  controller->GetShadowPredictorConfig());
+    }
     m_apps.assign(m_traffic->GetNVehicles(), nullptr);
     m_traffic->TraceConnectWithoutContext("Step", MakeCallback(&MscmFleet::OnStep, this));
 }
@@ -101,6 +107,10 @@ MscmFleet::SetEquipped(const std::vector<uint8_t>& equipped)
                                                << m_traffic->GetNVehicles() << " vehicles");
     m_equipped = equipped;
     m_predictors->SetEquipped(m_equipped.empty() ? nullptr : &m_equipped);
+    if (m_shadow)
+    {
+        m_shadow->SetEquipped(m_equipped.empty() ? nullptr : &m_equipped);
+    }
 }
 
 IntentV2xPredictor&
@@ -115,6 +125,13 @@ MscmFleet::GetPredictorFor(const VehiclePerception& perception)
     return m_predictors->For(perception.GetIntents(), perception.GetSensorRange());
 }
 
+TrajectoryPredictor*
+MscmFleet::GetShadowPredictorFor(const VehiclePerception& perception)
+{
+    return m_shadow ? &m_shadow->For(perception.GetIntents(), perception.GetSensorRange())
+                    : nullptr;
+}
+
 std::string
 MscmFleet::GetPredictorName() const
 {
@@ -126,6 +143,10 @@ MscmFleet::OnStep(Ptr<const HighwayTraffic> traffic)
 {
     const TrafficState& world = m_traffic->GetState();
     m_predictors->Observe(world);
+    if (m_shadow)
+    {
+        m_shadow->Observe(world);
+    }
     // Every vehicle in identifier order: timers and execution checks first (so that every
     // coordination that ended at this step has ended before anyone checks the separation),
     // then the trigger checks, then the Intents.

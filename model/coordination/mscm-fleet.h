@@ -100,6 +100,13 @@ class MscmFleet : public Object
     TrajectoryPredictor& GetPredictorFor(const VehiclePerception& perception);
 
     /**
+     * \param perception the ego's perception (its Intents, its sensor range)
+     * \return the controller's shadow predictor, set up with what the ego knows (null
+     * without a shadow); its own instances, so that it changes nothing the run computes
+     */
+    TrajectoryPredictor* GetShadowPredictorFor(const VehiclePerception& perception);
+
+    /**
      * \param perception the vehicle's perception (its Intents, its sensor range)
      * \return the intent-v2x planner the vehicle computes its own planned trajectory with
      */
@@ -150,6 +157,7 @@ class MscmFleet : public Object
     Ptr<CoordinationController> m_controller;        //!< the run's records and counters
     Ptr<HighwayTraffic> m_traffic;                   //!< the traffic
     std::unique_ptr<PredictorSet> m_predictors;      //!< the run's predictors
+    std::unique_ptr<PredictorSet> m_shadow;          //!< the shadow predictor's (or null)
     std::vector<Ptr<MscmApplication>> m_apps;        //!< by vehicle identifier
     std::vector<uint8_t> m_equipped;                 //!< by identifier (empty: all)
     std::vector<uint32_t> m_activeHosts;             //!< HVs of coordinations in progress

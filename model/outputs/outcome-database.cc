@@ -170,6 +170,22 @@ CREATE TABLE IF NOT EXISTS channel_metrics (
     value REAL
 );
 CREATE INDEX IF NOT EXISTS channel_metrics_run ON channel_metrics (run_id, metric);
+CREATE TABLE IF NOT EXISTS shadow_checks (
+    run_id TEXT NOT NULL PRIMARY KEY,
+    predictor TEXT NOT NULL,
+    both_fired INTEGER NOT NULL,
+    run_only INTEGER NOT NULL,
+    shadow_only INTEGER NOT NULL,
+    neither INTEGER NOT NULL
+);
+CREATE TABLE IF NOT EXISTS shadow_decisions (
+    run_id TEXT NOT NULL,
+    coordination_id INTEGER NOT NULL,
+    agreement TEXT NOT NULL
+        CHECK (agreement IN ('same', 'earlier', 'later', 'other', 'not-fired')),
+    intended_lc_time_s REAL,
+    PRIMARY KEY (run_id, coordination_id)
+);
 )SQL";
 
 /// Every table holding rows of a run (all keyed by run_id).
@@ -182,6 +198,8 @@ const char* const g_tables[] = {"coordinations",
                                 "vehicles",
                                 "fleet",
                                 "channel_metrics",
+                                "shadow_checks",
+                                "shadow_decisions",
                                 "runs"};
 
 /// \return the schema version of an open database, or -1 with \p error set
@@ -774,6 +792,34 @@ OutcomeDatabase::CompleteRun(const Run& run, const Results& r)
                 .Bind(6, k.count)
                 .Bind(7, k.value)
                 .Run();
+        }
+
+        if (!r.shadow.predictor.empty())
+        {
+            Statement sc(m_db,
+                         "INSERT INTO shadow_checks (run_id, predictor, both_fired, run_only, "
+                         "shadow_only, neither) VALUES (?, ?, ?, ?, ?, ?)");
+            sc.Bind(1, run.runId)
+                .Bind(2, r.shadow.predictor)
+                .Bind(3, r.shadow.both)
+                .Bind(4, r.shadow.runOnly)
+                .Bind(5, r.shadow.shadowOnly)
+                .Bind(6, r.shadow.neither)
+                .Run();
+            Statement sd(m_db,
+                         "INSERT INTO shadow_decisions (run_id, coordination_id, agreement, "
+                         "intended_lc_time_s) VALUES (?, ?, ?, ?)");
+            for (const CoordinationRecord& k : r.coordinations)
+            {
+                if (k.shadow != CoordinationRecord::NO_SHADOW)
+                {
+                    sd.Bind(1, run.runId)
+                        .Bind(2, k.id)
+                        .Bind(3, CoordinationRecord::ShadowAgreementName(k.shadow))
+                        .Bind(4, k.shadowIntendedTime)
+                        .Run();
+                }
+            }
         }
 
         Statement u(m_db,

@@ -145,6 +145,18 @@ class OutcomeDatabase
         uint64_t overlaps = 0;         //!< vehicle overlaps counted (0 in a valid run)
         std::string radio;             //!< radio of the channel metrics (highway, stock, ...)
         std::vector<ChannelMetric> channelMetrics; //!< channel metrics (empty: none measured)
+
+        /// The shadow predictor's agreement with the run's trigger (whole run).
+        struct Shadow
+        {
+            std::string predictor;   //!< its name (empty: no shadow, nothing written)
+            uint64_t both = 0;       //!< checks where both triggers fired
+            uint64_t runOnly = 0;    //!< only the run's fired
+            uint64_t shadowOnly = 0; //!< only the shadow's fired
+            uint64_t neither = 0;    //!< neither fired
+        };
+
+        Shadow shadow; //!< the shadow predictor's figures
     };
 
     /**
