@@ -242,7 +242,7 @@ def shadow_markdown(rows):
            "does not fire | shadow's triggers the run does not fire | "
            + " | ".join("%s: coordinations (%% successful)" % a for a in SHADOW_AGREEMENTS)
            + " |",
-           "|" + "---|" * (6 + len(SHADOW_AGREEMENTS))]
+           "|" + "---|" * (7 + len(SHADOW_AGREEMENTS))]
     for r in rows:
         if r["shadow_predictor"] is None:
             continue

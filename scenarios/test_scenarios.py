@@ -327,6 +327,9 @@ class ReportShadow(unittest.TestCase):
         self.assertIsNone(by["B"]["shadow_predictor"], "a run without a shadow")
         self.assertIn("### shadow predictor", text)
         self.assertEqual(text.count("| intent |"), 1, "one row, group A")
+        table = text[text.index("### shadow predictor"):].split("\n\n")[1].splitlines()
+        self.assertEqual(len(table), 3, "header, rule, one row")
+        self.assertEqual(len({line.count("|") for line in table}), 1, "as many cells in each")
 
 
 class SensitivityReport(unittest.TestCase):
