@@ -453,14 +453,14 @@ MscmApplication::CheckShadow(TriggerCheck& shadow,
 {
     // The same check on the shadow's own predictor and trigger check: nothing of the run's
     // state changes (its own scratch scene, counters and predictor instances).
-    const LaneChangeTrigger::Decision& s =
-        shadow.Check(m_perception->GetSensedView(),
-                     m_perception->GetSelfIndex(),
-                     m_traffic->GetStepper(),
-                     *m_fleet->GetShadowPredictorFor(*m_perception),
-                     m_perception->GetInputFor(*m_fleet->GetShadowPredictorFor(*m_perception)),
-                     m_perception->GetNeighbourModel(),
-                     m_perception->GetEquipped());
+    TrajectoryPredictor& predictor = *m_fleet->GetShadowPredictorFor(*m_perception);
+    const LaneChangeTrigger::Decision& s = shadow.Check(m_perception->GetSensedView(),
+                                                        m_perception->GetSelfIndex(),
+                                                        m_traffic->GetStepper(),
+                                                        predictor,
+                                                        m_perception->GetInputFor(predictor),
+                                                        m_perception->GetNeighbourModel(),
+                                                        m_perception->GetEquipped());
     CoordinationController::ShadowCounters& c = m_controller->GetShadowCounters();
     c.both += run.fire && s.fire;
     c.runOnly += run.fire && !s.fire;
