@@ -123,6 +123,8 @@ def merge(target, sources, progress=None):
                                           "'table' AND name = ?", (t,)).fetchone()[0]
                         con.execute(sql)
                 tables = [t for t in RUN_TABLES if columns(con, t, "src")]
+                # A rerun replaces every row of the run, also in tables the source lacks.
+                delete_from = [t for t in reversed(RUN_TABLES) if columns(con, t)]
                 for t in tables:
                     if columns(con, t, "src") != columns(con, t):
                         raise OutcomeError("%s: table %s differs from %s's" % (path, t, target))
@@ -135,7 +137,7 @@ def merge(target, sources, progress=None):
                         if have and have[0] == "complete" and status != "complete":
                             skipped += 1
                             continue
-                        for t in reversed([t for t in RUN_TABLES if columns(con, t)]):
+                        for t in delete_from:
                             con.execute("DELETE FROM %s WHERE run_id = ?" % t, (run_id,))
                         for t in tables:
                             cols = ", ".join(columns(con, t))

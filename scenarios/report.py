@@ -212,8 +212,15 @@ def load_shadow(con, runs):
 
 # The shadow's decisions on the check that started a coordination (shadow_decisions).
 SHADOW_AGREEMENTS = ["same", "earlier", "later", "other", "not-fired"]
+
+
+def shadow_field(agreement, figure):
+    """The row field of one agreement's figure, e.g. shadow_not_fired_coordinations."""
+    return "shadow_%s_%s" % (agreement.replace("-", "_"), figure)
+
+
 SHADOW_FIELDS = (["shadow_predictor", "shadow_run_only_share", "shadow_only_share"]
-                 + ["shadow_%s_%s" % (a.replace("-", "_"), k) for a in SHADOW_AGREEMENTS
+                 + [shadow_field(a, k) for a in SHADOW_AGREEMENTS
                     for k in ("coordinations", "percent_successful")])
 
 
@@ -230,9 +237,8 @@ def shadow_figures(s):
         out["shadow_only_share"] = s["shadow_only"] / (s["both"] + s["shadow_only"])
     for a in SHADOW_AGREEMENTS:
         n, ok = s["by"][a]
-        key = "shadow_%s_" % a.replace("-", "_")
-        out[key + "coordinations"] = n
-        out[key + "percent_successful"] = 100.0 * ok / n if n else None
+        out[shadow_field(a, "coordinations")] = n
+        out[shadow_field(a, "percent_successful")] = 100.0 * ok / n if n else None
     return out
 
 
@@ -253,9 +259,8 @@ def shadow_markdown(rows):
                  "-" if r["shadow_only_share"] is None else
                  fmt(100 * r["shadow_only_share"]) + " %"]
         for a in SHADOW_AGREEMENTS:
-            key = "shadow_%s_" % a.replace("-", "_")
-            n = r[key + "coordinations"]
-            pct = r[key + "percent_successful"]
+            n = r[shadow_field(a, "coordinations")]
+            pct = r[shadow_field(a, "percent_successful")]
             cells.append("%d" % n + ("" if pct is None else " (%s %%)" % fmt(pct)))
         out.append("| " + " | ".join(cells) + " |")
     out.append("")

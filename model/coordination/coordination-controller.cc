@@ -232,27 +232,15 @@ CoordinationController::DoDispose()
 bool
 CoordinationController::ParsePredictor(const std::string& name, Predictor& predictor)
 {
-    if (name == "baseline")
+    for (Predictor p : {BASELINE, BASELINE_CA, INTENT, INTENT_V2X})
     {
-        predictor = BASELINE;
+        if (name == PredictorName(p))
+        {
+            predictor = p;
+            return true;
+        }
     }
-    else if (name == "baseline-ca")
-    {
-        predictor = BASELINE_CA;
-    }
-    else if (name == "intent")
-    {
-        predictor = INTENT;
-    }
-    else if (name == "intent-v2x")
-    {
-        predictor = INTENT_V2X;
-    }
-    else
-    {
-        return false;
-    }
-    return true;
+    return false;
 }
 
 const char*

@@ -404,14 +404,8 @@ MscmApplication::CheckTrigger()
     }
     m_fleet->SetCounterfactual(separated);
     check.SetCounterfactual(separated);
-    TrajectoryPredictor& predictor = m_fleet->GetPredictorFor(*m_perception);
-    const LaneChangeTrigger::Decision& d = check.Check(m_perception->GetSensedView(),
-                                                       m_perception->GetSelfIndex(),
-                                                       m_traffic->GetStepper(),
-                                                       predictor,
-                                                       m_perception->GetInputFor(predictor),
-                                                       m_perception->GetNeighbourModel(),
-                                                       m_perception->GetEquipped());
+    const LaneChangeTrigger::Decision& d =
+        CheckWith(check, m_fleet->GetPredictorFor(*m_perception));
     check.SetCounterfactual(false);
     m_fleet->SetCounterfactual(false);
     if (separated)
@@ -446,6 +440,19 @@ MscmApplication::CheckTrigger()
     m_controller->NotifyStarted(m_agent->GetHostRecord());
 }
 
+const LaneChangeTrigger::Decision&
+MscmApplication::CheckWith(TriggerCheck& check, TrajectoryPredictor& predictor)
+{
+    // What this vehicle knows: its sensed view, and what the predictor may read of it.
+    return check.Check(m_perception->GetSensedView(),
+                       m_perception->GetSelfIndex(),
+                       m_traffic->GetStepper(),
+                       predictor,
+                       m_perception->GetInputFor(predictor),
+                       m_perception->GetNeighbourModel(),
+                       m_perception->GetEquipped());
+}
+
 CoordinationRecord::ShadowAgreement
 MscmApplication::CheckShadow(TriggerCheck& shadow,
                              const LaneChangeTrigger::Decision& run,
@@ -453,14 +460,8 @@ MscmApplication::CheckShadow(TriggerCheck& shadow,
 {
     // The same check on the shadow's own predictor and trigger check: nothing of the run's
     // state changes (its own scratch scene, counters and predictor instances).
-    TrajectoryPredictor& predictor = *m_fleet->GetShadowPredictorFor(*m_perception);
-    const LaneChangeTrigger::Decision& s = shadow.Check(m_perception->GetSensedView(),
-                                                        m_perception->GetSelfIndex(),
-                                                        m_traffic->GetStepper(),
-                                                        predictor,
-                                                        m_perception->GetInputFor(predictor),
-                                                        m_perception->GetNeighbourModel(),
-                                                        m_perception->GetEquipped());
+    const LaneChangeTrigger::Decision& s =
+        CheckWith(shadow, *m_fleet->GetShadowPredictorFor(*m_perception));
     CoordinationController::ShadowCounters& c = m_controller->GetShadowCounters();
     c.both += run.fire && s.fire;
     c.runOnly += run.fire && !s.fire;

@@ -184,6 +184,15 @@ class MscmApplication : public Application, private MscmAgent::Actions
 
   private:
     /**
+     * \brief One trigger check of this vehicle on what it knows.
+     * \param check the trigger check (the run's or the shadow's)
+     * \param predictor its predictor, set up for this vehicle
+     * \return the decision (valid until the check's next one)
+     */
+    const LaneChangeTrigger::Decision& CheckWith(TriggerCheck& check,
+                                                 TrajectoryPredictor& predictor);
+
+    /**
      * \brief The shadow predictor's trigger on the check the run's trigger just made
      * (counted in the controller's ShadowCounters).
      * \param shadow the shadow's trigger check
