@@ -73,7 +73,13 @@ uninterrupted one would. Other settings in an existing DIR are refused.
 
 Scale: by default a trial's runs are short (2 km, 60 s measured after a 30 s warm-up, three
 seeds) and the fit is at that reduced scale, not the study's 5 km and 600 s; the summary and the
-exported profile say so.
+exported profile say so. --length 5000 --duration 600 --warmup 120 fits at the study's scale.
+
+Starting from another fit: --start-from DIR2 [--start-top K] queues, in a new study, DIR2's K
+best complete trials (default 5; lowest objective first, duplicates of the defaults or of each
+other skipped) right after the defaults, before TPE's own, e.g. a study-scale fit started from
+a reduced-scale one; TPE then learns from their study-scale objectives. DIR2 must search every
+parameter this study searches. Nothing is queued when DIR already holds trials.
 
 SLURM: --slurm writes DIR/slurm/calibrate-<time>.sbatch, an array of --slurm-workers tasks
 that each run trials against the same storage until the budget is reached (Optuna's workers
@@ -124,7 +130,8 @@ CELLS = [(15.0, "baseline"), (15.0, "intent-v2x"), (25.0, "baseline"), (25.0, "i
 PUBLISHED_AS = {"baseline": "baseline", "intent-v2x": "intent"}
 
 DEFAULTS = {"seeds": 3, "length": 2000.0, "duration": 60.0, "warmup": 30.0,
-            "set": ["channel=wave", "radio=abstract"], "sampler_seed": 1}
+            "set": ["channel=wave", "radio=abstract"], "sampler_seed": 1, "start_from": None,
+            "start_top": 5}
 STALE_AFTER = 120.0  # s: a running trial without a live owner is taken as interrupted after this
 
 
@@ -401,6 +408,12 @@ class Study:
         else:
             self.cfg = dict(DEFAULTS)
             self.cfg.update(given)
+            other = self.cfg.get("start_from")
+            if other and not Study(other).exists():
+                raise CalibrationError("--start-from %s: not a calibration directory (no "
+                                       "calibration.json)" % other)
+            if other and os.path.abspath(other) == self.dir:
+                raise CalibrationError("--start-from %s: the study's own directory" % other)
             self.cfg["storage"] = self.storage_url or "sqlite:///%s" % os.path.join(
                 self.dir, "study.db")
             self.storage_url = self.cfg["storage"]
@@ -416,8 +429,14 @@ class Study:
                                         direction="minimize", load_if_exists=True,
                                         sampler=self.sampler(0), pruner=self.pruner())
             if not study.get_trials(deepcopy=False):
+                # Then, if asked, another study's best trials (a fit at a larger scale started
+                # from one at a smaller), before TPE's own; read first, so that a study that
+                # cannot start leaves no trial behind.
+                start = start_values(self.cfg)
                 # The first trial: the defaults, the study's text as the manual reads it.
                 study.enqueue_trial(default_values(self.cfg), user_attrs={"defaults": True})
+                for values, origin in start:
+                    study.enqueue_trial(values, user_attrs={"start_from": origin})
             return study
         try:
             return optuna.load_study(study_name=STUDY_NAME, storage=self.storage(),
@@ -467,6 +486,45 @@ def check_settings(cfg):
             raise CalibrationError("--set %s pins %s: give all of %s" % (
                 some[0], p.name, ", ".join(p.options)))
     campaign.expand(trial_grid(cfg, trial_options(cfg, default_values(cfg))))
+
+
+def start_values(cfg):
+    """[(values, origin)] of the --start-top best complete trials (lowest objective first, the
+    lower trial number on a tie) of the study in cfg["start_from"], as this study's searched
+    values; trials whose values are the defaults' or an earlier one's are skipped. [] when no
+    study is named."""
+    other_dir = cfg.get("start_from")
+    if not other_dir:
+        return []
+    other = Study(other_dir)
+    if not other.exists():
+        raise CalibrationError("--start-from %s: not a calibration directory (no "
+                               "calibration.json)" % other_dir)
+    other.load()
+    complete = other.optuna_study(create=False).get_trials(
+        deepcopy=False, states=(optuna.trial.TrialState.COMPLETE,))
+    if not complete:
+        raise CalibrationError("--start-from %s: no complete trial" % other_dir)
+    seen = [default_values(cfg)]
+    out = []
+    for t in sorted(complete, key=lambda t: (t.value, t.number)):
+        if len(out) >= cfg["start_top"]:
+            break
+
+        def pick(p, t=t):
+            if p.name not in t.params:
+                raise CalibrationError(
+                    "--start-from %s: its trials do not search %s (pinned there?), which this "
+                    "study searches" % (other_dir, p.name))
+            return t.params[p.name]
+
+        values = searched_values(cfg, pick)
+        if values in seen:
+            continue
+        seen.append(values)
+        out.append((values, "%s trial %d, objective %.4f (%s)" % (
+            other.dir, t.number, t.value, scale_text(other.cfg))))
+    return out
 
 
 def ended(trial, retried):
@@ -621,7 +679,9 @@ def _work(st, study, budget, jobs, runner, log, max_failures):
         values = suggest(st.cfg, trial)
         what = "the defaults" if trial.user_attrs.get("defaults") else (
             "again, as trial %d" % trial.user_attrs["retry_of"]
-            if "retry_of" in trial.user_attrs else "TPE")
+            if "retry_of" in trial.user_attrs else
+            "from " + trial.user_attrs["start_from"] if "start_from" in trial.user_attrs
+            else "TPE")
         log("calibrate: trial %d (%s): %s" % (trial.number, what,
                                                " ".join(trial_options(st.cfg, values))))
         try:
@@ -657,6 +717,15 @@ def _work(st, study, budget, jobs, runner, log, max_failures):
 # Output
 
 
+def at_study_scale(cfg):
+    """Whether the trials run at the study's scale (5 km, 600 s after a 120 s warm-up)."""
+    return (cfg["length"], cfg["duration"], cfg["warmup"]) == (5000.0, 600.0, 120.0)
+
+
+def scale_words(cfg):
+    return "the study's scale" if at_study_scale(cfg) else "reduced scale"
+
+
 def scale_text(cfg):
     return ("%g km road, %g s measured after a %g s warm-up, RngRun 1-%d, no obstacle" % (
         cfg["length"] / 1000.0, cfg["duration"], cfg["warmup"], cfg["seeds"])
@@ -668,10 +737,13 @@ def summary(st):
     study = st.optuna_study(create=False)
     states = optuna.trial.TrialState
     names = [p.name for p in searched(st.cfg)]
-    out = ["Calibration in %s (%s; the fit is at this reduced scale)" % (st.dir,
-                                                                         scale_text(st.cfg)),
-           "", "| trial | state | objective | seeds | " + " | ".join(names) + " |",
-           "|" + "---|" * (4 + len(names))]
+    out = ["Calibration in %s (%s; the fit is at %s)" % (st.dir, scale_text(st.cfg),
+                                                          scale_words(st.cfg)), ""]
+    if st.cfg.get("start_from"):
+        out += ["Started from the %d best trials of %s (after the defaults)." % (
+            st.cfg["start_top"], st.cfg["start_from"]), ""]
+    out += ["| trial | state | objective | seeds | " + " | ".join(names) + " |",
+            "|" + "---|" * (4 + len(names))]
     for t in study.get_trials(deepcopy=False):
         value = t.value if t.value is not None else (
             t.intermediate_values[max(t.intermediate_values)] if t.intermediate_values
@@ -728,8 +800,8 @@ def export(st, name, now=None):
     path = profile_path(name)
     title = os.path.basename(path)[:-len(".profile")] if path.endswith(".profile") else name
     lines = ["# highway-intent profile %s: the best trial of scenarios/calibrate.py" % title,
-             "# Fitted to the published no-obstacle Tables I-II at reduced scale: %s." %
-             scale_text(st.cfg),
+             "# Fitted to the published no-obstacle Tables I-II at %s: %s." % (
+                 scale_words(st.cfg), scale_text(st.cfg)),
              "# Objective %.4f: sum over the four cells of ((%% successful - published) / 10)^2"
              " + ln(successful /veh/h ratio)^2 + ln(unsuccessful /veh/h ratio)^2." % best.value,
              "# Options given on the command line override these.", ""]
@@ -847,10 +919,13 @@ def wait_slurm(st, job, budget, log):
 
 def given_settings(args):
     given = {}
-    for k in ("seeds", "length", "duration", "warmup", "sampler_seed"):
+    for k in ("seeds", "length", "duration", "warmup", "sampler_seed", "start_top"):
         v = getattr(args, k)
         if v is not None:
             given[k] = v
+    if args.start_from is not None:
+        given["start_from"] = os.path.abspath(args.start_from)
+        given.setdefault("start_top", DEFAULTS["start_top"])
     if args.set is not None:
         given["set"] = [s.lstrip("-") for s in args.set]
     for k in ("length", "duration", "warmup"):
@@ -900,6 +975,12 @@ def main(argv=None, runner=None):
                    "searched parameter")
     p.add_argument("--sampler-seed", type=int, dest="sampler_seed",
                    help="TPE's seed (default %d)" % DEFAULTS["sampler_seed"])
+    p.add_argument("--start-from", dest="start_from", metavar="DIR",
+                   help="a new study's trials after the defaults: the best of the calibration "
+                   "in DIR (e.g. a fit at reduced scale, to start one at the study's scale)")
+    p.add_argument("--start-top", dest="start_top", type=int, metavar="K",
+                   help="with --start-from: its K best complete trials (default %d)" %
+                   DEFAULTS["start_top"])
     p.add_argument("--storage", help="Optuna storage URL (default sqlite:///DIR/study.db)")
     p.add_argument("--jobs", "-j", type=int, default=1,
                    help="parallel runs within a trial (default 1)")
@@ -926,6 +1007,8 @@ def main(argv=None, runner=None):
         p.error("--budget must be >= 0, --jobs and --slurm-workers >= 1, --slurm-throttle >= 0")
     if args.wait and not args.slurm:
         p.error("--wait goes with --slurm")
+    if args.start_top is not None and (args.start_top < 1 or args.start_from is None):
+        p.error("--start-top K goes with --start-from, K >= 1")
 
     def log(text):
         print(text, file=sys.stderr)

@@ -433,6 +433,55 @@ class KnownMinimum(unittest.TestCase):
             self.assertLess(abs(best.params["separation"] - 700), 120, best.params)
 
 
+class StartFrom(unittest.TestCase):
+    def test_best_trials_queued_first(self):
+        """A study started from another runs the other's best trials, best first, right after
+        the defaults, then TPE's; resumed, it queues nothing again; a directory that holds no
+        calibration is refused before anything is written."""
+        with tempfile.TemporaryDirectory() as tmp:
+            program = stand_in(tmp)
+            a, b = os.path.join(tmp, "a"), os.path.join(tmp, "b")
+            rc, _, err = quiet(calibrate.main, [a, "--binary", program, "--budget", "12",
+                                                "--seeds", "1"], runner=stub_runner)
+            self.assertEqual(rc, 0, err)
+            first = calibrate.Study(a).load().optuna_study(create=False)
+            complete = [t for t in first.trials
+                        if t.state == calibrate.optuna.trial.TrialState.COMPLETE]
+            best = sorted(complete, key=lambda t: (t.value, t.number))
+            best = [t for t in best if not t.user_attrs.get("defaults")][:3]
+            argv = [b, "--binary", program, "--seeds", "1", "--length", "5000", "--duration",
+                    "600", "--warmup", "120", "--start-from", a, "--start-top", "3"]
+            rc, out, err = quiet(calibrate.main, argv + ["--budget", "5"], runner=stub_runner)
+            self.assertEqual(rc, 0, err)
+            self.assertIn("the fit is at the study's scale", out)
+            self.assertIn("Started from the 3 best trials of %s" % a, out)
+            second = calibrate.Study(b).load().optuna_study(create=False)
+            trials = second.trials
+            self.assertTrue(trials[0].user_attrs.get("defaults"))
+            self.assertEqual([t.params for t in trials[1:4]], [t.params for t in best])
+            self.assertIn("%s trial %d" % (a, best[0].number), trials[1].user_attrs["start_from"])
+            self.assertNotIn("start_from", trials[4].user_attrs)
+            # The same runs at the larger scale: the stand-in's figures do not depend on it.
+            self.assertAlmostEqual(trials[1].value, best[0].value, places=9)
+            rc, _, err = quiet(calibrate.main, argv + ["--budget", "6"], runner=stub_runner)
+            self.assertEqual(rc, 0, err)
+            again = calibrate.Study(b).load().optuna_study(create=False).trials
+            self.assertEqual(len(again), 6)
+            self.assertEqual(sum(1 for t in again if "start_from" in t.user_attrs), 3)
+            c = os.path.join(tmp, "c")
+            rc, _, err = quiet(calibrate.main, [c, "--binary", program, "--start-from",
+                                                os.path.join(tmp, "nothing")],
+                               runner=stub_runner)
+            self.assertEqual(rc, 2)
+            self.assertIn("not a calibration directory", err)
+            self.assertFalse(os.path.exists(os.path.join(c, "calibration.json")))
+            rc, _, err = quiet(calibrate.main, [b, "--start-from", c], runner=stub_runner)
+            self.assertEqual(rc, 2)
+            self.assertIn("start_from", err)
+            with self.assertRaises(SystemExit), redirect_stderr(io.StringIO()):
+                calibrate.main([c, "--start-top", "2"], runner=stub_runner)
+
+
 def default_binary():
     return os.path.join(ROOT, "build", "ns-3.37-default", "build", "contrib", "intent-sharing",
                         "examples", "ns3.37-highway-intent-default")
