@@ -304,6 +304,63 @@ class HighwayMobilityTestCase : public TestCase
 
 /**
  * \ingroup intent-sharing-tests
+ * \brief The distance between two vehicles: the minimum image along the periodic road and the
+ * lateral offset of their lanes, the same from a point taken once (as the ideal channel takes
+ * its sender's) as from the two identifiers.
+ */
+class TrafficDistanceTestCase : public TestCase
+{
+  public:
+    TrafficDistanceTestCase()
+        : TestCase("vehicle distances: minimum image, lanes, one point for many")
+    {
+    }
+
+  private:
+    void DoRun() override
+    {
+        Ptr<HighwayTraffic> traffic = MakeTraffic(15.0, false, 1, 2000.0);
+        traffic->Start();
+        Simulator::Stop(Seconds(20.0));
+        Simulator::Run();
+        const TrafficState& st = traffic->GetState();
+        const RoadGeometry& road = st.GetRoad();
+        const double length = road.GetLength();
+        uint32_t seam = 0;
+        uint32_t sameLane = 0;
+        for (uint32_t a = 0; a < st.GetN(); a += 7)
+        {
+            const HighwayTraffic::PlanePoint pa = traffic->GetPlanePoint(a);
+            for (uint32_t b = 0; b < st.GetN(); ++b)
+            {
+                const uint32_t i = st.IndexOf(a);
+                const uint32_t j = st.IndexOf(b);
+                double dx = road.X(st.GetDirection(i), st.GetPosition(i)) -
+                            road.X(st.GetDirection(j), st.GetPosition(j));
+                const bool across = std::abs(dx) > length / 2;
+                dx -= length * std::round(dx / length);
+                const double dy = road.Y(st.GetDirection(i), st.GetLane(i)) -
+                                  road.Y(st.GetDirection(j), st.GetLane(j));
+                const double d = traffic->GetDistance(a, b);
+                NS_TEST_ASSERT_MSG_EQ_TOL(d,
+                                          std::hypot(dx, dy),
+                                          1e-9,
+                                          "vehicles " << a << ", " << b);
+                NS_TEST_ASSERT_MSG_EQ(traffic->GetDistance(pa, b), d, "from the point, to the bit");
+                NS_TEST_ASSERT_MSG_EQ_TOL(traffic->GetDistance(b, a), d, 1e-9, "symmetric");
+                seam += across;
+                sameLane += (dy == 0.0 && a != b);
+            }
+            NS_TEST_ASSERT_MSG_EQ(traffic->GetDistance(a, a), 0.0, "to itself");
+        }
+        NS_TEST_ASSERT_MSG_GT(seam, 100u, "pairs across the seam were checked");
+        NS_TEST_ASSERT_MSG_GT(sameLane, 100u, "pairs in one lane were checked");
+        Simulator::Destroy();
+    }
+};
+
+/**
+ * \ingroup intent-sharing-tests
  * \brief Impossible populations are refused with a message.
  */
 class TrafficPopulationTestCase : public TestCase
@@ -411,6 +468,7 @@ class HighwayTrafficTestSuite : public TestSuite
         }
         AddTestCase(new TrafficDeterminismTestCase, TestCase::QUICK);
         AddTestCase(new HighwayMobilityTestCase, TestCase::QUICK);
+        AddTestCase(new TrafficDistanceTestCase, TestCase::QUICK);
     }
 };
 

@@ -115,9 +115,10 @@ void
 IdealMscmChannel::Deliver(uint32_t sender, Ptr<const Packet> packet, MscmMessage::Type type)
 {
     const bool lossy = m_loss > 0.0 && (!m_lossIntentsOnly || type == MscmMessage::INTENT);
+    const HighwayTraffic::PlanePoint from = m_traffic->GetPlanePoint(sender);
     for (uint32_t id = 0; id < m_receivers.size(); ++id)
     {
-        if (id != sender && m_receivers[id] && m_traffic->GetDistance(sender, id) <= m_range &&
+        if (id != sender && m_receivers[id] && m_traffic->GetDistance(from, id) <= m_range &&
             (!lossy || m_random->GetValue() >= m_loss))
         {
             m_receivers[id]->Deliver(packet);

@@ -654,14 +654,24 @@ HighwayTraffic::SetMobilityModel(uint32_t id, Ptr<HighwayMobilityModel> model)
 double
 HighwayTraffic::GetDistance(uint32_t a, uint32_t b) const
 {
+    return GetDistance(GetPlanePoint(a), b);
+}
+
+HighwayTraffic::PlanePoint
+HighwayTraffic::GetPlanePoint(uint32_t id) const
+{
     const TrafficState& w = m_state;
     const RoadGeometry& road = w.GetRoad();
-    const uint32_t i = w.IndexOf(a);
-    const uint32_t j = w.IndexOf(b);
-    const double dx = road.Signed(road.X(w.GetDirection(i), w.GetPosition(i)),
-                                  road.X(w.GetDirection(j), w.GetPosition(j)));
-    const double dy =
-        road.Y(w.GetDirection(i), w.GetLane(i)) - road.Y(w.GetDirection(j), w.GetLane(j));
+    const uint32_t i = w.IndexOf(id);
+    return {road.X(w.GetDirection(i), w.GetPosition(i)), road.Y(w.GetDirection(i), w.GetLane(i))};
+}
+
+double
+HighwayTraffic::GetDistance(const PlanePoint& a, uint32_t b) const
+{
+    const PlanePoint p = GetPlanePoint(b);
+    const double dx = m_state.GetRoad().Signed(a.x, p.x);
+    const double dy = a.y - p.y;
     return std::sqrt(dx * dx + dy * dy);
 }
 

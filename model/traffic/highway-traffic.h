@@ -163,6 +163,26 @@ class HighwayTraffic : public Object
      */
     double GetDistance(uint32_t a, uint32_t b) const;
 
+    /// A vehicle's place on the road's plane: its x along the road, its lane's y [m].
+    struct PlanePoint
+    {
+        double x; //!< along the road [m]
+        double y; //!< lateral, the lane's centre [m]
+    };
+
+    /**
+     * \param id a vehicle identifier
+     * \return where it is now on the road's plane
+     */
+    PlanePoint GetPlanePoint(uint32_t id) const;
+
+    /**
+     * \param a a point of GetPlanePoint (e.g. a sender's, taken once for many receivers)
+     * \param b a vehicle identifier
+     * \return GetDistance of a's vehicle and b, to the bit
+     */
+    double GetDistance(const PlanePoint& a, uint32_t b) const;
+
     /**
      * \param id vehicle identifier
      * \return its Cartesian position now (between steps: moved on at its speed)

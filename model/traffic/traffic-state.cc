@@ -168,6 +168,11 @@ TrafficState::CopyWindow(const TrafficState& src,
 uint32_t
 TrafficState::IndexOf(uint32_t id) const
 {
+    // The road's own state: vehicle k has identifier k (the population numbers them so).
+    if (id < m_id.size() && m_id[id] == id)
+    {
+        return id;
+    }
     // Identifiers are appended in ascending order by the population and by CopyWindow.
     auto it = std::lower_bound(m_id.begin(), m_id.end(), id);
     if (it != m_id.end() && *it == id)
