@@ -3,7 +3,7 @@
 # Copyright (c) 2026 The intent-sharing authors (see AUTHORS)
 """The study's tables and plots from a (merged) outcome database.
 
-  scenarios/report.py DB [--out DIR] [--no-plots]
+  scenarios/report.py DB [--out DIR] [--no-plots] [--compare NAME ...]
 
 Needs Debian's python3-numpy and python3-scipy, and python3-matplotlib for the plots
 (utils/bootstrap.sh installs them; from another python3 the script runs itself again with
@@ -39,6 +39,13 @@ the coordinations that ended lasted from trigger to end, successful and unsucces
 seconds; in heard separation mode a coordination keeps its zone for up to HeardLifetime more),
 and how many were in progress at once on the road (mean over the measured period: the sum of
 their durations, cut at its end, over its length).
+
+--compare NAME (e.g. radio, when a campaign ran with --axis radio=abstract,highway) adds a table
+of the configurations that differ in NAME alone, cell by cell: the first value (in ascending
+order) against each other one, % successful and successful and unsuccessful coordinations per
+vehicle-hour with their intervals, and whether the two intervals overlap (|difference| <= the
+sum of the half-widths), with a count of the figures that do. A NAME that tells no
+configurations apart is refused.
 
 Plots, PNG and PDF, one figure per file, 3.5 in wide (a paper column), 95 % intervals as
 error bars:
@@ -464,6 +471,86 @@ def zones_markdown(rows):
     out.append("Shares of the runs' trigger checks (whole runs, warm-up included); durations from "
                "trigger to end of the coordinations that ended; in progress: mean number at once "
                "over the measured period.")
+    return "\n".join(out) + "\n"
+
+
+COMPARED = [("percent_successful", "% successful"),
+            ("successful_per_veh_h", "successful /veh/h"),
+            ("unsuccessful_per_veh_h", "unsuccessful /veh/h")]
+
+
+def numeric_key(text):
+    try:
+        return (0, float(text), "")
+    except (TypeError, ValueError):
+        return (1, 0.0, str(text))
+
+
+def compare(rows, name):
+    """Configurations that differ in the parameter `name` alone, side by side: for each cell
+    (scenario, density, predictor and the values of every other varying parameter) each value
+    of name against the first (in ascending order), and for each figure of COMPARED whether
+    the two 95 % intervals overlap (|difference| <= the sum of the half-widths; "-" where a
+    side has no interval, one run). Returns a list of dicts (cell, reference, value, and per
+    figure: a, a_ci, b, b_ci, overlap True/False/None)."""
+    names = set()
+    for r in rows:
+        names |= set(r["axes"])
+    if name not in names:
+        raise outcomes.OutcomeError(
+            "--compare %s: it does not tell the configurations apart (those that vary: %s)" % (
+                name, ", ".join(sorted(names)) or "none"))
+    cells = {}
+    for r in rows:
+        if name not in r["axes"]:
+            continue
+        other = tuple(sorted((k, v) for k, v in r["axes"].items() if k != name))
+        cells.setdefault((r["scenario"], r["density"], r["predictor"], other), []).append(r)
+    out = []
+    for (scenario, density, predictor, other), group in cells.items():
+        group.sort(key=lambda r: numeric_key(r["axes"][name]))
+        ref = group[0]
+        for r in group[1:]:
+            c = {"scenario": scenario, "density": density, "predictor": predictor,
+                 "other": ", ".join("%s=%s" % kv for kv in other),
+                 "reference": ref["axes"][name], "value": r["axes"][name],
+                 "runs": (ref["runs"], r["runs"])}
+            for key, _ in COMPARED:
+                a, b = ref[key], r[key]
+                a_ci, b_ci = ref[key + "_ci"], r[key + "_ci"]
+                overlap = None
+                if None not in (a, b, a_ci, b_ci):
+                    overlap = bool(abs(a - b) <= a_ci + b_ci)
+                c[key] = {"a": a, "a_ci": a_ci, "b": b, "b_ci": b_ci, "overlap": overlap}
+            out.append(c)
+    out.sort(key=lambda c: (c["scenario"] != "no-obstacle", c["scenario"], c["density"],
+                            PREDICTOR_ORDER.get(c["predictor"], 9), c["predictor"], c["other"],
+                            numeric_key(c["value"])))
+    return out
+
+
+def compare_markdown(pairs, name):
+    head = ["scenario", "density", "predictor", "other", name]
+    for _, label in COMPARED:
+        head += [label, "overlap"]
+    out = ["### %s compared" % name, "", "| " + " | ".join(head) + " |",
+           "|" + "---|" * len(head)]
+    judged = apart = 0
+    for c in pairs:
+        cells = [c["scenario"], "%g" % c["density"], c["predictor"], c["other"] or "-",
+                 "%s / %s" % (c["reference"], c["value"])]
+        for key, _ in COMPARED:
+            f = c[key]
+            digits = 1 if key == "percent_successful" else 2
+            cells.append("%s / %s" % (fmt(f["a"], f["a_ci"], digits), fmt(f["b"], f["b_ci"],
+                                                                           digits)))
+            cells.append("-" if f["overlap"] is None else ("yes" if f["overlap"] else "**no**"))
+            judged += f["overlap"] is not None
+            apart += f["overlap"] is False
+        out.append("| " + " | ".join(cells) + " |")
+    out += ["", "Each cell's configurations that differ in %s alone, the first value against each "
+            "other (± the half-width of the 95 %% interval across runs); overlap: the two "
+            "intervals overlap. %d of %d figures overlap." % (name, judged - apart, judged)]
     return "\n".join(out) + "\n"
 
 
@@ -1021,8 +1108,9 @@ def make_plots(groups, rows, channel, out_dir):
                 + plot_channel(channel, out_dir))
 
 
-def report(db, out_dir, plots=True):
-    """Writes the tables (and plots); returns (rows, markdown text, files written)."""
+def report(db, out_dir, plots=True, compare_names=()):
+    """Writes the tables (and plots); returns (rows, markdown text, files written).
+    compare_names: parameters whose values to set side by side (see compare)."""
     require_libraries()
     con = outcomes.connect(db)
     try:
@@ -1035,6 +1123,8 @@ def report(db, out_dir, plots=True):
     finally:
         con.close()
     text = markdown(rows, ignored)
+    for name in compare_names:
+        text += "\n" + compare_markdown(compare(rows, name), name)
     if any(r["checks_skipped_share"] is not None for r in rows):
         text += "\n" + zones_markdown(rows)
     if any(r["shadow_predictor"] is not None for r in rows):
@@ -1088,6 +1178,9 @@ def main(argv=None):
     p.add_argument("--out", help="output directory (default: beside the database, report/)")
     p.add_argument("--no-plots", action="store_true",
                    help="tables and CSV only (no matplotlib needed)")
+    p.add_argument("--compare", action="append", default=[], metavar="NAME",
+                   help="set the configurations that differ in NAME alone side by side (e.g. "
+                   "radio), with whether their intervals overlap; may be repeated")
     args = p.parse_args(argv)
     out_dir = args.out or os.path.join(os.path.dirname(os.path.abspath(args.db)), "report")
     missing = missing_packages(not args.no_plots)
@@ -1104,7 +1197,7 @@ def main(argv=None):
                  "without matplotlib"), file=sys.stderr)
         return 1
     try:
-        _, text, files = report(args.db, out_dir, not args.no_plots)
+        _, text, files = report(args.db, out_dir, not args.no_plots, args.compare)
     except outcomes.OutcomeError as e:
         print("report: %s" % e, file=sys.stderr)
         return 1

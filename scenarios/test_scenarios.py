@@ -587,6 +587,57 @@ class ReportVariants(unittest.TestCase):
             self.assertEqual(sorted(r["config_id"] for r in rows), ["I", "W1", "W1", "W2", "W3"])
             self.assertIn("radio=stock, shadowing=3, shadowingDistance=25 |", text)
 
+    def test_compare_radios(self):
+        """--compare radio pairs the configurations that differ in the radio alone, cell by
+        cell: equal figures overlap, far apart ones do not; a configuration that also differs
+        in another parameter pairs only with its own kind; a name that varies nowhere is
+        refused."""
+        with tempfile.TemporaryDirectory() as tmp:
+            db = os.path.join(tmp, "o.db")
+            runs = []
+            for radio, ok in (("highway", [40, 44, 42]), ("abstract", [41, 43, 42])):
+                for k, n in enumerate(ok):
+                    runs.append(dict(scenario="no-obstacle", density=15.0, predictor="baseline",
+                                     run=k + 1, vh=10.0, status="complete", success=[0.0] * n,
+                                     negotiation=0, execution=20, run_id="b%s%d" % (radio, k),
+                                     config="B", options={"channel": "wave"}, radio=radio))
+                    # intent: the abstraction's runs fail three times as often.
+                    runs.append(dict(scenario="no-obstacle", density=15.0, predictor="intent",
+                                     run=k + 1, vh=10.0, status="complete", success=[0.0] * 50,
+                                     negotiation=0, execution=(5 if radio == "highway" else 15)
+                                     + k, run_id="i%s%d" % (radio, k), config="I",
+                                     options={"channel": "wave"}, radio=radio))
+            # Another dPred: its own cell, with one radio only (nothing to pair).
+            runs.append(dict(scenario="no-obstacle", density=15.0, predictor="intent", run=1,
+                             vh=10.0, status="complete", success=[0.0] * 50, negotiation=0,
+                             execution=5, run_id="d", config="D",
+                             options={"channel": "wave", "dPred": "300"}, radio="highway"))
+            make_db(db, runs)
+            rows, _, _ = report.report(db, tmp, plots=False)
+            pairs = report.compare(rows, "radio")
+            self.assertEqual([(c["predictor"], c["reference"], c["value"]) for c in pairs],
+                             [("baseline", "abstract", "highway"),
+                              ("intent", "abstract", "highway")])
+            base, intent = pairs
+            self.assertEqual(base["runs"], (3, 3))
+            self.assertAlmostEqual(base["successful_per_veh_h"]["a"], 4.2)
+            self.assertAlmostEqual(base["successful_per_veh_h"]["b"], 4.2)
+            self.assertTrue(base["successful_per_veh_h"]["overlap"])
+            self.assertTrue(base["percent_successful"]["overlap"])
+            # 1.6 against 0.6 unsuccessful per veh-h, each +-0.25: apart.
+            self.assertAlmostEqual(intent["unsuccessful_per_veh_h"]["a"], 1.6)
+            self.assertAlmostEqual(intent["unsuccessful_per_veh_h"]["b"], 0.6)
+            self.assertFalse(intent["unsuccessful_per_veh_h"]["overlap"])
+            self.assertFalse(intent["percent_successful"]["overlap"])
+            self.assertTrue(intent["successful_per_veh_h"]["overlap"], "equal rates")
+            _, text, _ = report.report(db, tmp, plots=False, compare_names=["radio"])
+            self.assertIn("### radio compared", text)
+            self.assertIn("4 of 6 figures overlap", text)
+            self.assertIn("| **no** |", text)
+            with self.assertRaises(report.outcomes.OutcomeError) as e:
+                report.compare(rows, "shadowing")
+            self.assertIn("does not tell the configurations apart", str(e.exception))
+
     def test_radio_of_an_older_database(self):
         """Before schema 3 the radio is read from the recorded options."""
         with tempfile.TemporaryDirectory() as tmp:
