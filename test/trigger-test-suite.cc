@@ -7,6 +7,7 @@
 #include "ns3/idm-model.h"
 #include "ns3/lane-change-trigger.h"
 #include "ns3/test.h"
+#include "ns3/trigger-check.h"
 
 #include <algorithm>
 #include <cmath>
@@ -286,6 +287,101 @@ class TriggerKnowledgeTestCase : public TestCase
 
 /**
  * \ingroup intent-sharing-tests
+ * \brief The optional persistence rule (not the study's): a change that stays safe and
+ * beneficial fires at the same intended time; one that stops being beneficial soon after does
+ * not; the longer the persistence, the fewer the triggers; and a persistence the horizon
+ * cannot hold is refused.
+ */
+class TriggerPersistenceTestCase : public TestCase
+{
+  public:
+    TriggerPersistenceTestCase()
+        : TestCase("trigger: persistence keeps the intended time, drops short-lived benefits")
+    {
+    }
+
+  private:
+    /// The reference situation with a slower car ahead in the target lane at `ahead` m.
+    static LaneChangeTrigger::Decision Check(double ahead, double persistence)
+    {
+        TriggerScene sc;
+        uint32_t ego = sc.Add(0, 1000.0, 30.0, 33.3);
+        sc.Add(0, 1040.0, 24.0, 24.0);
+        sc.Add(1, 990.0, 30.0, 33.3);
+        if (ahead > 0.0)
+        {
+            sc.Add(1, ahead, 21.0, 21.0);
+        }
+        LaneChangeTrigger::Config c;
+        c.persistence = persistence;
+        sc.trigger.SetConfig(c);
+        return sc.Check(ego);
+    }
+
+    void DoRun() override
+    {
+        // The reference: the gap to the RV keeps opening and the leader keeps closing in, so
+        // the change stays safe and beneficial; the same decision with any persistence.
+        const LaneChangeTrigger::Decision ref = Check(0.0, 0.0);
+        NS_TEST_ASSERT_MSG_EQ(ref.fire, true, "the reference fires");
+        for (double p : {0.3, 1.0})
+        {
+            const LaneChangeTrigger::Decision d = Check(0.0, p);
+            NS_TEST_ASSERT_MSG_EQ(d.fire, true, "persistent (reason " << int(d.reason) << ")");
+            NS_TEST_ASSERT_MSG_EQ_TOL(d.intendedTime, ref.intendedTime, 1e-12, "same time");
+            NS_TEST_ASSERT_MSG_EQ(d.rv, ref.rv, "same RV");
+        }
+        // A slower car ahead in the target lane: the change is beneficial at first and stops
+        // being so as the ego would close in on it; the farther it is, the longer it lasts.
+        uint32_t dropped = 0;
+        uint32_t kept = 0;
+        for (double ahead = 1060.0; ahead <= 1400.0; ahead += 10.0)
+        {
+            const LaneChangeTrigger::Decision d0 = Check(ahead, 0.0);
+            const LaneChangeTrigger::Decision dShort = Check(ahead, 0.3);
+            const LaneChangeTrigger::Decision dLong = Check(ahead, 1.0);
+            if (!d0.fire)
+            {
+                NS_TEST_ASSERT_MSG_EQ((dShort.fire || dLong.fire), false, "never more triggers");
+                continue;
+            }
+            // Persistence only drops triggers, never moves or redirects them.
+            for (const auto* d : {&dShort, &dLong})
+            {
+                if (d->fire)
+                {
+                    NS_TEST_ASSERT_MSG_EQ_TOL(d->intendedTime, d0.intendedTime, 1e-12, "same");
+                    NS_TEST_ASSERT_MSG_EQ(d->rv, d0.rv, "same RV");
+                }
+                else
+                {
+                    NS_TEST_ASSERT_MSG_EQ(int(d->reason),
+                                          int(LaneChangeTrigger::NOT_PERSISTENT),
+                                          "dropped for persistence at " << ahead << " m");
+                }
+            }
+            NS_TEST_ASSERT_MSG_EQ((dLong.fire && !dShort.fire), false, "longer drops more");
+            dropped += !dLong.fire;
+            kept += dLong.fire;
+        }
+        NS_TEST_ASSERT_MSG_GT(dropped, 0u, "some short-lived benefits were dropped");
+        NS_TEST_ASSERT_MSG_GT(kept, 0u, "some lasting ones were kept");
+
+        // The persistence must fit in the horizon after the window.
+        LaneChangeTrigger::Config tc;
+        TriggerCheck::Config mc;
+        mc.horizon = 6.0;
+        tc.persistence = 1.0;
+        NS_TEST_ASSERT_MSG_EQ(TriggerCheck::Validate(tc, mc), "", "5 s + 1 s fit in 6 s");
+        tc.persistence = 1.5;
+        NS_TEST_ASSERT_MSG_NE(TriggerCheck::Validate(tc, mc).find("TriggerPersistence"),
+                              std::string::npos,
+                              "5 s + 1.5 s do not fit in 6 s");
+    }
+};
+
+/**
+ * \ingroup intent-sharing-tests
  * \brief Trigger suite.
  */
 class TriggerTestSuite : public TestSuite
@@ -296,6 +392,7 @@ class TriggerTestSuite : public TestSuite
     {
         AddTestCase(new TriggerConditionsTestCase, TestCase::QUICK);
         AddTestCase(new TriggerKnowledgeTestCase, TestCase::QUICK);
+        AddTestCase(new TriggerPersistenceTestCase, TestCase::QUICK);
     }
 };
 

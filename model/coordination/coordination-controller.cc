@@ -100,6 +100,14 @@ CoordinationController::GetTypeId()
                           TimeValue(Seconds(5.0)),
                           MakeTimeAccessor(&CoordinationController::m_window),
                           MakeTimeChecker(Seconds(0)))
+            .AddAttribute("TriggerPersistence",
+                          "Not the study's rule (0 s: the first step at which the change is "
+                          "safe and beneficial with the RV's profile): that step fires only if "
+                          "the change stays safe and beneficial at every step for this long "
+                          "after it (within the Horizon)",
+                          TimeValue(Seconds(0)),
+                          MakeTimeAccessor(&CoordinationController::m_persistence),
+                          MakeTimeChecker(Seconds(0)))
             .AddAttribute("Benefit",
                           "What 'beneficial' means for the trigger and the HV's lane change",
                           EnumValue(MobilModel::OWN_GAIN),
@@ -262,29 +270,19 @@ CoordinationController::PredictorName(Predictor predictor)
     return "unknown";
 }
 
-namespace
-{
-
-/// \return the trigger settings of the controller's attributes
 LaneChangeTrigger::Config
-TriggerConfig(MobilModel::Benefit benefit,
-              bool overtakingOnly,
-              double window,
-              double rvDeceleration,
-              double rvDecelerationDuration,
-              double laneChangeDuration)
+CoordinationController::GetTriggerConfig() const
 {
     LaneChangeTrigger::Config tc;
-    tc.benefit = benefit;
-    tc.overtakingOnly = overtakingOnly;
-    tc.window = window;
-    tc.rvDeceleration = rvDeceleration;
-    tc.rvDecelerationDuration = rvDecelerationDuration;
-    tc.laneChangeDuration = laneChangeDuration;
+    tc.benefit = m_benefit;
+    tc.overtakingOnly = m_directions == OVERTAKING;
+    tc.window = m_window.GetSeconds();
+    tc.rvDeceleration = m_rvDeceleration;
+    tc.rvDecelerationDuration = m_rvDecelerationDuration.GetSeconds();
+    tc.laneChangeDuration = m_laneChangeDuration.GetSeconds();
+    tc.persistence = m_persistence.GetSeconds();
     return tc;
 }
-
-} // namespace
 
 std::string
 CoordinationController::CheckConfiguration() const
@@ -292,13 +290,7 @@ CoordinationController::CheckConfiguration() const
     TriggerCheck::Config mc;
     mc.checkInterval = m_checkInterval.GetSeconds();
     mc.horizon = m_horizon.GetSeconds();
-    return TriggerCheck::Validate(TriggerConfig(m_benefit,
-                                                m_directions == OVERTAKING,
-                                                m_window.GetSeconds(),
-                                                m_rvDeceleration,
-                                                m_rvDecelerationDuration.GetSeconds(),
-                                                m_laneChangeDuration.GetSeconds()),
-                                  mc);
+    return TriggerCheck::Validate(GetTriggerConfig(), mc);
 }
 
 std::string
@@ -339,13 +331,7 @@ CoordinationController::Install(Ptr<HighwayTraffic> traffic)
     mc.prefilter = m_prefilter;
     mc.prefilterRange = m_prefilterRange;
     mc.prefilterMargin = m_prefilterMargin;
-    m_check = std::make_unique<TriggerCheck>(TriggerConfig(m_benefit,
-                                                           m_directions == OVERTAKING,
-                                                           m_window.GetSeconds(),
-                                                           m_rvDeceleration,
-                                                           m_rvDecelerationDuration.GetSeconds(),
-                                                           m_laneChangeDuration.GetSeconds()),
-                                             mc);
+    m_check = std::make_unique<TriggerCheck>(GetTriggerConfig(), mc);
     if (m_shadow != NONE)
     {
         m_shadowCheck =

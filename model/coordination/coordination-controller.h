@@ -90,6 +90,9 @@ class CoordinationController : public Object
      */
     std::string CheckConfiguration() const;
 
+    /// \return the trigger's settings from the attributes
+    LaneChangeTrigger::Config GetTriggerConfig() const;
+
     /**
      * \param step the traffic's time step
      * \return as CheckConfiguration(), and whether CheckInterval is a whole multiple of the
@@ -251,6 +254,7 @@ class CoordinationController : public Object
     double m_rvDeceleration;       //!< RV profile deceleration [m/s^2]
     Time m_rvDecelerationDuration; //!< RV profile first phase
     Time m_laneChangeDuration;     //!< completion estimate minus intended time
+    Time m_persistence;            //!< TriggerPersistence (0: the study's first passage)
     double m_separation;           //!< separation between coordinations [m]
     bool m_countBlocked;           //!< attribute CountBlocked
     bool m_prefilter;              //!< cheap pre-filter

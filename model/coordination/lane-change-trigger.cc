@@ -280,6 +280,25 @@ LaneChangeTrigger::EvaluateLane(const PredictedScene& scene,
         d.reason = INFEASIBLE;
         return d;
     }
+    // Optional, not the study's rule: the change must stay safe and beneficial (and the ego in
+    // its lane) at every step for Config::persistence after kStar (TriggerCheck::Validate
+    // keeps those steps inside the scene).
+    const auto kKeep = static_cast<uint32_t>(std::lround(m_config.persistence / dt));
+    for (uint32_t k = kStar + 1; k <= kStar + kKeep; ++k)
+    {
+        if (k >= egoTr.GetN() || egoTr.GetPoint(k).lane != lane0)
+        {
+            d.reason = NOT_PERSISTENT;
+            return d;
+        }
+        uint32_t i = Snapshot(scene, types, k, targetLane, rv);
+        MobilModel::Evaluation e = MobilModel::Evaluate(m_snapshot, stepper, i, targetLane);
+        if (!(e.allowed && e.safe && e.IsBeneficial(m_config.benefit)))
+        {
+            d.reason = NOT_PERSISTENT;
+            return d;
+        }
+    }
 
     // The RV's own follower must not have to brake harder than its b_safe.
     const RoadGeometry& road = scene.GetRoad();

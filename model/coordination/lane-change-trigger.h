@@ -55,6 +55,9 @@ class LaneChangeTrigger
         double rvDeceleration = -2.0;        //!< RV profile, first phase [m/s^2]
         double rvDecelerationDuration = 1.0; //!< RV profile, first phase length [s]
         double laneChangeDuration = 0.0;     //!< completion estimate minus intended time [s]
+        /// Not the study's rule (0, its first passage): the change, once safe and beneficial
+        /// with the RV's profile, must stay so at every step for this long [s].
+        double persistence = 0.0;
     };
 
     /// Why a check did not fire.
@@ -69,6 +72,7 @@ class LaneChangeTrigger
         RV_FOLLOWER = 6,    //!< the RV's deceleration would endanger its own follower
         OWN_CHANGE = 7,     //!< the ego is predicted to change lanes by itself first
         RV_UNEQUIPPED = 8,  //!< V_adj has no MSCM service: there is no one to ask to yield
+        NOT_PERSISTENT = 9, //!< feasible, but not safe and beneficial for Config::persistence
     };
 
     /// The outcome of one check.

@@ -8,6 +8,7 @@
 #include "ns3/idm-model.h"
 #include "ns3/mobil-model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -33,6 +34,14 @@ TriggerCheck::Validate(const LaneChangeTrigger::Config& trigger, const Config& c
     else if (!(config.checkInterval > 0.0))
     {
         os << "ns3::CoordinationController::CheckInterval must be > 0";
+    }
+    else if (!(trigger.persistence >= 0.0) ||
+             config.horizon + 1e-9 < trigger.window + trigger.persistence)
+    {
+        os << "ns3::CoordinationController::TriggerPersistence (" << trigger.persistence
+           << " s) must be >= 0 and fit in the Horizon (" << config.horizon
+           << " s) after the TriggerWindow (" << trigger.window << " s): allowed range [0 s, "
+           << std::max(0.0, config.horizon - trigger.window) << " s]";
     }
     return os.str();
 }
