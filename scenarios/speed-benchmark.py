@@ -4,7 +4,8 @@
 """Speed benchmarks of the full study run over 802.11p, on one core each.
 
   scenarios/speed-benchmark.py rtf       # 1. real-time factor, 5 km, d25, per predictor, per
-                                         #    radio (--radios: abstract highway stock)
+                                         #    radio (--radios: abstract highway stock, and
+                                         #    ideal: no radio, the bound of any radio)
   scenarios/speed-benchmark.py scale     # 2. the same on 20 km (3000 vehicles) and 5 km, per
                                          #    radio, the 20 km / 5 km cost ratio, peak memory
   scenarios/speed-benchmark.py profile   # 3. where a full run's CPU time goes (perf record)
@@ -77,9 +78,15 @@ def run(binary, options):
 
 
 def options(args, length, predictor, radio):
-    return ["--length=%g" % length, "--density=%g" % args.density, "--channel=wave",
-            "--radio=" + radio, "--predictor=" + predictor, "--warmup=%g" % args.warmup,
-            "--duration=%g" % args.duration, "--RngRun=%d" % args.run] + args.extra
+    """The run's options; radio "ideal" is the ideal channel, no radio at all, with every
+    vehicle sending its Intents as over 802.11p (SendIntents=true; over the air "auto" sends
+    them whatever the predictor): the same run's cost without a radio, which bounds what any
+    radio can reach."""
+    channel = (["--channel=ideal", "--ns3::MscmApplication::SendIntents=true"] if radio == "ideal"
+               else ["--channel=wave", "--radio=" + radio])
+    return ["--length=%g" % length, "--density=%g" % args.density] + channel + [
+        "--predictor=" + predictor, "--warmup=%g" % args.warmup,
+        "--duration=%g" % args.duration, "--RngRun=%d" % args.run] + args.extra
 
 
 def run_all(binary, configs, jobs):
@@ -197,9 +204,10 @@ def main(argv=None):
     ap.add_argument("--predictors", nargs="+", default=["baseline", "intent", "intent-v2x"])
     ap.add_argument("--predictor", default="intent", help="scale, profile: the predictor")
     ap.add_argument("--radios", nargs="+", default=["abstract", "highway"],
-                    choices=["abstract", "highway", "stock"],
+                    choices=["abstract", "highway", "stock", "ideal"],
                     help="the 802.11p radios, the first is the one the others are compared "
-                         "with (profile: the first only)")
+                         "with (profile: the first only); ideal: the ideal channel, no radio, "
+                         "the cost of everything but the radio")
     ap.add_argument("--jobs", type=int, default=1, help="runs at once (default 1)")
     ap.add_argument("--frequency", type=int, default=499, help="profile: samples per s")
     ap.add_argument("--top", type=int, default=4, help="profile: functions shown per part")

@@ -1253,6 +1253,22 @@ class SpeedBenchmark(unittest.TestCase):
                 sb.run(program, ["--radio=stock"])
             self.assertIn("the stock run fails", str(e.exception.code))
 
+    def test_ideal_reference_has_no_radio(self):
+        """--radios ideal runs the ideal channel with the Intents sent as over the air: no
+        --radio, the rest of the run the same."""
+        sb = load_speed_benchmark()
+        args = sb.argparse.Namespace(density=25.0, warmup=5.0, duration=10.0, run=1, extra=[])
+        wave = sb.options(args, 5000.0, "intent-v2x", "abstract")
+        ideal = sb.options(args, 5000.0, "intent-v2x", "ideal")
+        self.assertIn("--channel=wave", wave)
+        self.assertIn("--radio=abstract", wave)
+        self.assertIn("--channel=ideal", ideal)
+        self.assertFalse(any(o.startswith("--radio") for o in ideal), ideal)
+        self.assertIn("--ns3::MscmApplication::SendIntents=true", ideal, "Intents as on air")
+        self.assertEqual([o for o in wave if not o.startswith(("--channel", "--radio"))],
+                         [o for o in ideal if o not in ("--channel=ideal",
+                                                        "--ns3::MscmApplication::SendIntents=true")])
+
     def test_breakdown_categories(self):
         sb = load_speed_benchmark()
         expect = {
