@@ -105,7 +105,7 @@ AbstractChannelMetricsProbe::Outcome(uint32_t sender,
                                      Ptr<const Packet> packet,
                                      double distance,
                                      uint8_t outcome,
-                                     double /* rxPowerDbm */)
+                                     double /* rxPowerW */)
 {
     auto it = m_frames.find(packet->GetUid());
     if (it == m_frames.end())

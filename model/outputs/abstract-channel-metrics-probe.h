@@ -81,14 +81,14 @@ class AbstractChannelMetricsProbe : public Object
      * \param packet the payload
      * \param distance distance [m]
      * \param outcome AbstractWifiChannel::Outcome
-     * \param rxPowerDbm receive power [dBm]
+     * \param rxPowerW receive power [W]
      */
     void Outcome(uint32_t sender,
                  uint32_t receiver,
                  Ptr<const Packet> packet,
                  double distance,
                  uint8_t outcome,
-                 double rxPowerDbm);
+                 double rxPowerW);
 
     /**
      * \brief The channel's Busy trace.

@@ -85,7 +85,7 @@ AbstractWifiChannel::GetTypeId()
             .AddTraceSource("Outcome",
                             "The fate of a frame at a station within OutcomeRange: sender and "
                             "receiver node ids, payload, distance [m], Outcome, receive power "
-                            "[dBm]",
+                            "[W]",
                             MakeTraceSourceAccessor(&AbstractWifiChannel::m_outcomeTrace),
                             "ns3::AbstractWifiChannel::OutcomeTracedCallback")
             .AddTraceSource("Busy",
@@ -1152,7 +1152,7 @@ AbstractWifiChannel::EndTransmission(Ptr<Transmission> tx)
             }
             break;
         }
-        m_outcomeTrace(senderNode, st.node, tx->packet, r.distance, outcome, WToDbm(r.powerW));
+        m_outcomeTrace(senderNode, st.node, tx->packet, r.distance, outcome, r.powerW);
     }
     tx->ended = true;
     for (uint32_t s : m_changed)

@@ -209,14 +209,15 @@ class AbstractWifiChannel : public Channel
      * \param packet the frame's payload
      * \param distance the horizontal distance on the periodic road at the start [m]
      * \param outcome an Outcome
-     * \param rxPowerDbm the receive power after RxGain [dBm] (-inf if not computed)
+     * \param rxPowerW the receive power after RxGain [W] (0 if not computed; in watts, as
+     * WifiPhy's PhyRxBegin: no logarithm per reception for sinks that do not read it)
      */
     typedef void (*OutcomeTracedCallback)(uint32_t sender,
                                           uint32_t receiver,
                                           Ptr<const Packet> packet,
                                           double distance,
                                           uint8_t outcome,
-                                          double rxPowerDbm);
+                                          double rxPowerW);
 
     /**
      * TracedCallback signature of the Busy trace.
