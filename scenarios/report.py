@@ -480,10 +480,9 @@ COMPARED = [("percent_successful", "% successful"),
 
 
 def numeric_key(text):
-    try:
-        return (0, float(text), "")
-    except (TypeError, ValueError):
-        return (1, 0.0, str(text))
+    """Sort key: numbers by value first, then other text."""
+    value = number(text)
+    return (0, value, "") if value is not None else (1, 0.0, str(text))
 
 
 def compare(rows, name):

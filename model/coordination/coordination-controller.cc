@@ -23,6 +23,37 @@ NS_LOG_COMPONENT_DEFINE("CoordinationController");
 
 NS_OBJECT_ENSURE_REGISTERED(CoordinationController);
 
+namespace
+{
+
+/// Every predictor a run can use, in the attributes' order.
+const CoordinationController::Predictor g_predictors[] = {CoordinationController::BASELINE,
+                                                          CoordinationController::BASELINE_CA,
+                                                          CoordinationController::INTENT,
+                                                          CoordinationController::INTENT_V2X};
+
+/**
+ * \param first the attribute's default, listed first
+ * \return the checker of a predictor attribute: \p first, then every predictor of
+ * g_predictors, each by its PredictorName
+ */
+Ptr<const AttributeChecker>
+MakePredictorChecker(CoordinationController::Predictor first)
+{
+    Ptr<EnumChecker> checker = Create<EnumChecker>();
+    checker->AddDefault(first, CoordinationController::PredictorName(first));
+    for (CoordinationController::Predictor p : g_predictors)
+    {
+        if (p != first)
+        {
+            checker->Add(p, CoordinationController::PredictorName(p));
+        }
+    }
+    return checker;
+}
+
+} // namespace
+
 TypeId
 CoordinationController::GetTypeId()
 {
@@ -35,14 +66,7 @@ CoordinationController::GetTypeId()
                           "Where the trajectories the trigger uses come from",
                           EnumValue(BASELINE),
                           MakeEnumAccessor(&CoordinationController::m_predictor),
-                          MakeEnumChecker(BASELINE,
-                                          "baseline",
-                                          BASELINE_CA,
-                                          "baseline-ca",
-                                          INTENT,
-                                          "intent",
-                                          INTENT_V2X,
-                                          "intent-v2x"))
+                          MakePredictorChecker(BASELINE))
             .AddAttribute("ShadowPredictor",
                           "A diagnostic: a second predictor evaluated on every trigger check "
                           "the run's predictor evaluates, with its own trigger check; it "
@@ -51,16 +75,7 @@ CoordinationController::GetTypeId()
                           "reads the simulator's window, an oracle for intent-v2x)",
                           EnumValue(NONE),
                           MakeEnumAccessor(&CoordinationController::m_shadow),
-                          MakeEnumChecker(NONE,
-                                          "none",
-                                          BASELINE,
-                                          "baseline",
-                                          BASELINE_CA,
-                                          "baseline-ca",
-                                          INTENT,
-                                          "intent",
-                                          INTENT_V2X,
-                                          "intent-v2x"))
+                          MakePredictorChecker(NONE))
             .AddAttribute("DPred",
                           "intent and intent-v2x: window length ahead of the ego [m]",
                           DoubleValue(500.0),
@@ -240,7 +255,7 @@ CoordinationController::DoDispose()
 bool
 CoordinationController::ParsePredictor(const std::string& name, Predictor& predictor)
 {
-    for (Predictor p : {BASELINE, BASELINE_CA, INTENT, INTENT_V2X})
+    for (Predictor p : g_predictors)
     {
         if (name == PredictorName(p))
         {
