@@ -7,7 +7,9 @@
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # The module object library does not inherit the include path of the Eigen3::Eigen target.
-include_directories(${EIGEN3_INCLUDE_DIRS})
+# A system include: Eigen's own headers warn under -O3 -march=native (AVX-512 paths), which
+# would fail the optimized build with INTENT_SHARING_WERROR; the module's files still warn.
+include_directories(SYSTEM ${EIGEN3_INCLUDE_DIRS})
 # Outcomes are written with SQLite's C API (libsqlite3-dev; utils/bootstrap.sh installs it).
 find_package(SQLite3 REQUIRED)
 include_directories(${SQLite3_INCLUDE_DIRS})
@@ -19,6 +21,34 @@ include_directories(${SQLite3_INCLUDE_DIRS})
 option(INTENT_SHARING_WERROR "Treat compiler warnings in the intent-sharing module as errors" OFF)
 if(INTENT_SHARING_WERROR)
   add_compile_options(-Werror -Wno-error=deprecated-declarations)
+endif()
+
+# Profile-guided and link-time optimisation of the module's own code (utils/pgo-build.sh drives
+# both; off by default; ns-3's own libraries are never affected). INTENT_SHARING_PGO=generate
+# instruments the module, its training runs write their profiles into INTENT_SHARING_PGO_DIR,
+# and =use compiles it again with them (a source changed since keeps the ordinary optimisation
+# of its changed functions: a stale profile warns, it does not fail the build).
+# INTENT_SHARING_LTO optimises the module's library and programs across its files at link time;
+# GCC's LTO objects need GCC's linker plugin, which lld (ns-3's default linker) lacks, so those
+# targets link with ld.bfd.
+set(INTENT_SHARING_PGO "" CACHE STRING "Profile-guided optimisation of the module: empty, generate or use")
+set(INTENT_SHARING_PGO_DIR "${CMAKE_BINARY_DIR}/intent-sharing-pgo"
+    CACHE PATH "Directory of the profiles of INTENT_SHARING_PGO")
+option(INTENT_SHARING_LTO "Link-time optimisation of the intent-sharing module" OFF)
+if(INTENT_SHARING_PGO STREQUAL "generate")
+  add_compile_options(-fprofile-generate -fprofile-update=single
+                      -fprofile-dir=${INTENT_SHARING_PGO_DIR})
+  add_link_options(-fprofile-generate)
+elseif(INTENT_SHARING_PGO STREQUAL "use")
+  add_compile_options(-fprofile-use -fprofile-dir=${INTENT_SHARING_PGO_DIR}
+                      -fprofile-partial-training -Wno-missing-profile
+                      -Wno-error=coverage-mismatch)
+elseif(NOT INTENT_SHARING_PGO STREQUAL "")
+  message(FATAL_ERROR "INTENT_SHARING_PGO must be empty, generate or use, not '${INTENT_SHARING_PGO}'")
+endif()
+if(INTENT_SHARING_LTO)
+  add_compile_options(-flto=auto -fno-semantic-interposition)
+  add_link_options(-flto=auto -fno-semantic-interposition -fuse-ld=bfd)
 endif()
 
 # Recorded with every run (runs.module_version, runs.ns3_version).

@@ -39,6 +39,7 @@ import glob
 import hashlib
 import json
 import os
+import re
 import shlex
 import signal
 import socket
@@ -131,6 +132,34 @@ def find_binary(profile):
         raise CampaignError("no %s in %s: build it (./ns3 --profile=%s build) or give --binary"
                             % (PROGRAM, tree, profile))
     return hits[0]
+
+
+def build_flavour(profile, root=None):
+    """How the module of a managed tree is compiled, from its CMake cache: 'ordinary', or
+    'profile-guided and link-time optimised (utils/pgo-build.sh)' and the like."""
+    cache = os.path.join(root or ROOT, "build", "ns-3.37-%s" % profile, "cmake-cache",
+                         "CMakeCache.txt")
+    values = {}
+    try:
+        with open(cache) as f:
+            for line in f:
+                m = re.match(r"(INTENT_SHARING_(?:PGO|LTO)):[A-Z]+=(.*)$", line.strip())
+                if m:
+                    values[m.group(1)] = m.group(2)
+    except OSError:
+        return "unknown (no %s)" % cache
+    pgo = values.get("INTENT_SHARING_PGO", "")
+    lto = values.get("INTENT_SHARING_LTO", "OFF").upper() in ("ON", "1", "TRUE", "YES")
+    parts = []
+    if pgo == "use":
+        parts.append("profile-guided")
+    elif pgo == "generate":
+        parts.append("instrumented for profiling (slow)")
+    if lto:
+        parts.append("link-time")
+    if not parts:
+        return "ordinary"
+    return " and ".join(parts) + " optimised (utils/pgo-build.sh)"
 
 
 def build(profile):

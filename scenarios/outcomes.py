@@ -6,6 +6,12 @@
 
   scenarios/outcomes.py merge OUT.db IN.db [IN.db ...]   merge runs into OUT.db
   scenarios/outcomes.py summary DB.db                    runs per status, rows per table
+  scenarios/outcomes.py same A.db B.db                   do they hold the same results?
+
+`same` compares two databases run by run (by run_id, which the parameters determine): every
+column of `runs` but where and when the run was made (CIRCUMSTANCES) and every row of every
+other table, bit for bit. It exits 0 if they hold the same runs with the same results, else 1
+and says where they first differ (a check of determinism, or of a build against another).
 
 Merging copies every run of every input with all its rows. A run already in OUT.db (same
 run_id) is replaced, except that a complete run is never replaced by one that is not.
@@ -21,6 +27,9 @@ RUN_TABLES = ["runs", "coordinations", "messages", "message_ignored", "intent_de
               "latency", "vehicles", "fleet",
               "channel_metrics", "shadow_checks", "shadow_decisions"]
 STATUSES = ("running", "complete", "failed")
+# Columns of `runs` that say where and when a run was made, not what it gave (`parameters`
+# holds the database's path and the program's; the run_id stands for the rest).
+CIRCUMSTANCES = ("parameters", "command_line", "started_at", "wall_s")
 
 
 class OutcomeError(Exception):
@@ -172,6 +181,62 @@ def summary(path):
         con.close()
 
 
+def _run_tables(con):
+    """The tables with a run_id column, by name."""
+    names = [r[0] for r in con.execute("SELECT name FROM sqlite_master WHERE type='table' "
+                                       "ORDER BY name")]
+    return {t: columns(con, t) for t in names if "run_id" in columns(con, t)}
+
+
+def _rows(con, table, cols, run_id):
+    listed = ", ".join('"%s"' % c for c in cols)
+    return [tuple(r) for r in con.execute('SELECT %s FROM "%s" WHERE run_id = ? ORDER BY %s'
+                                          % (listed, table, listed), (run_id,))]
+
+
+def differences(path_a, path_b, limit=10):
+    """Where two databases' results differ: a list of sentences (empty if they hold the same
+    runs with the same results; at most `limit`)."""
+    a = connect(path_a)
+    b = connect(path_b)
+    out = []
+    try:
+        ta = _run_tables(a)
+        tb = _run_tables(b)
+        runs_a = {r[0] for r in a.execute("SELECT run_id FROM runs")}
+        runs_b = {r[0] for r in b.execute("SELECT run_id FROM runs")}
+        for run_id in sorted(runs_a - runs_b):
+            out.append("run %s only in %s" % (run_id, path_a))
+        for run_id in sorted(runs_b - runs_a):
+            out.append("run %s only in %s" % (run_id, path_b))
+        for table in sorted(set(ta) | set(tb)):
+            cols_a = [c for c in ta.get(table, []) if not (table == "runs" and c in CIRCUMSTANCES)]
+            cols_b = [c for c in tb.get(table, []) if not (table == "runs" and c in CIRCUMSTANCES)]
+            if cols_a != cols_b and cols_a and cols_b:
+                out.append("table %s: other columns (%s / %s)"
+                           % (table, ", ".join(cols_a), ", ".join(cols_b)))
+                continue
+            for run_id in sorted(runs_a & runs_b):
+                ra = _rows(a, table, cols_a, run_id) if cols_a else []
+                rb = _rows(b, table, cols_b, run_id) if cols_b else []
+                if ra == rb:
+                    continue
+                if len(ra) != len(rb):
+                    out.append("run %s, table %s: %d rows against %d"
+                               % (run_id, table, len(ra), len(rb)))
+                    continue
+                k = next(k for k in range(len(ra)) if ra[k] != rb[k])
+                cols = cols_a or cols_b
+                which = [c for c, x, y in zip(cols, ra[k], rb[k]) if x != y]
+                out.append("run %s, table %s: row %d of %d differs in %s (%r / %r)"
+                           % (run_id, table, k + 1, len(ra), ", ".join(which),
+                              ra[k][cols.index(which[0])], rb[k][cols.index(which[0])]))
+        return out[:limit]
+    finally:
+        a.close()
+        b.close()
+
+
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     sub = p.add_subparsers(dest="command", required=True)
@@ -180,12 +245,24 @@ def main(argv=None):
     m.add_argument("inputs", nargs="+")
     s = sub.add_parser("summary", help="runs per status and rows per table")
     s.add_argument("db")
+    c = sub.add_parser("same", help="do two databases hold the same results?")
+    c.add_argument("a")
+    c.add_argument("b")
     args = p.parse_args(argv)
     try:
         if args.command == "merge":
             copied, skipped = merge(args.out, args.inputs)
             print("merged %d runs into %s (%d incomplete runs not copied over complete ones)"
                   % (copied, args.out, skipped))
+        elif args.command == "same":
+            found = differences(args.a, args.b)
+            if found:
+                print("outcomes: %s and %s differ:" % (args.a, args.b), file=sys.stderr)
+                for line in found:
+                    print("  " + line, file=sys.stderr)
+                return 1
+            print("same: %s and %s hold the same runs with the same results"
+                  % (args.a, args.b))
         else:
             s = summary(args.db)
             print("runs: " + ", ".join("%d %s" % (n, k) for k, n in s["runs"].items()))

@@ -224,6 +224,7 @@ def main(argv=None):
             if not args.no_build:
                 campaign.build("optimized")
             binary = campaign.find_binary("optimized")
+            print("build: optimized, module %s" % campaign.build_flavour("optimized"))
     except campaign.CampaignError as e:
         sys.exit("speed-benchmark: %s" % e)
     {"rtf": cmd_rtf, "scale": cmd_scale, "profile": cmd_profile}[args.benchmark](args, binary)

@@ -1104,6 +1104,70 @@ class Merge(unittest.TestCase):
                 self.assertEqual(f.read(), before)
 
 
+class Same(unittest.TestCase):
+    """outcomes.py same: the same results whatever the circumstances; any other row is seen."""
+
+    def test_same_and_differences(self):
+        runs = [r for r in study_runs() if r["config"] in ("A", "B")]
+        with tempfile.TemporaryDirectory() as tmp:
+            a, b = os.path.join(tmp, "a.db"), os.path.join(tmp, "b.db")
+            make_db(a, runs)
+            # Made elsewhere and later: other parameters text, start time and wall time.
+            make_db(b, [dict(r, started="t9", options={"db": "elsewhere.db"}) for r in runs])
+            con = sqlite3.connect(b)
+            con.executescript("ALTER TABLE runs ADD COLUMN wall_s REAL; UPDATE runs SET wall_s = 3")
+            con.close()
+            con = sqlite3.connect(a)
+            con.executescript("ALTER TABLE runs ADD COLUMN wall_s REAL; UPDATE runs SET wall_s = 1")
+            con.close()
+            self.assertEqual(outcomes.differences(a, b), [])
+            with redirect_stdout(io.StringIO()):
+                self.assertEqual(outcomes.main(["same", a, b]), 0)
+
+            con = sqlite3.connect(b)
+            with con:
+                con.execute("UPDATE coordinations SET actual_lc_time_s = 100.000000001 "
+                            "WHERE run_id = 'a2' AND coordination_id = 3")
+                con.execute("DELETE FROM messages WHERE run_id = 'b1'")
+                con.execute("UPDATE runs SET vehicle_hours = 10.5 WHERE run_id = 'a3'")
+            con.close()
+            found = outcomes.differences(a, b)
+            self.assertEqual(len(found), 3, found)
+            self.assertIn("run a2, table coordinations: row 4 of 72 differs in actual_lc_time_s",
+                          found[0])
+            self.assertIn("run b1, table messages: 1 rows against 0", found[1])
+            self.assertIn("run a3, table runs: row 1 of 1 differs in vehicle_hours", found[2])
+            with redirect_stderr(io.StringIO()) as err:
+                self.assertEqual(outcomes.main(["same", a, b]), 1)
+            self.assertIn("actual_lc_time_s", err.getvalue())
+
+            c = os.path.join(tmp, "c.db")
+            make_db(c, runs[:-1])
+            self.assertEqual(outcomes.differences(a, c), ["run b2 only in %s" % a])
+
+
+class BuildFlavour(unittest.TestCase):
+    """What speed-benchmark.py says of the build comes from the tree's CMake cache."""
+
+    def test_flavours(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            cache_dir = os.path.join(tmp, "build", "ns-3.37-optimized", "cmake-cache")
+            self.assertTrue(campaign.build_flavour("optimized", tmp).startswith("unknown"))
+            os.makedirs(cache_dir)
+            for pgo, lto, want in (("", "OFF", "ordinary"),
+                                   ("use", "ON", "profile-guided and link-time optimised"),
+                                   ("use", "OFF", "profile-guided optimised"),
+                                   ("", "ON", "link-time optimised"),
+                                   ("generate", "OFF", "instrumented for profiling (slow)")):
+                with open(os.path.join(cache_dir, "CMakeCache.txt"), "w") as f:
+                    f.write("CMAKE_BUILD_TYPE:STRING=release\n"
+                            "INTENT_SHARING_PGO:STRING=%s\n"
+                            "INTENT_SHARING_PGO_DIR:PATH=/x\n"
+                            "INTENT_SHARING_LTO:BOOL=%s\n" % (pgo, lto))
+                got = campaign.build_flavour("optimized", tmp)
+                self.assertTrue(got.startswith(want), (pgo, lto, got))
+
+
 FAKE_PROGRAM = textwrap.dedent("""\
     #!/usr/bin/env python3
     # Stands in for highway-intent: writes one complete run; while the marker file exists,
