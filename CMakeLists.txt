@@ -141,6 +141,7 @@ set(intent_sharing_headers
     model/prediction/predictor-set.h
     model/coordination/lane-change-trigger.h
     model/coordination/coordination-record.h
+    model/coordination/shadow-counters.h
     model/coordination/trigger-check.h
     model/coordination/mscm-agent.h
     model/coordination/coordination-controller.h

@@ -231,13 +231,9 @@ HighwayIntentResults::Collect()
                             : -1;
     if (coordination->GetShadowPredictor() != CoordinationController::NONE)
     {
-        const CoordinationController::ShadowCounters& sc = coordination->GetShadowCounters();
         m_results.shadow.predictor =
             CoordinationController::PredictorName(coordination->GetShadowPredictor());
-        m_results.shadow.both = sc.both;
-        m_results.shadow.runOnly = sc.runOnly;
-        m_results.shadow.shadowOnly = sc.shadowOnly;
-        m_results.shadow.neither = sc.neither;
+        m_results.shadow.counts = coordination->GetShadowCounters();
     }
     m_results.simulatedEvents = Simulator::GetEventCount();
     m_results.overlaps = traffic->GetOverlapCount();
@@ -425,10 +421,11 @@ HighwayIntentResults::PrintCounters(std::ostream& os) const
     os << "\n";
     if (!m_results.shadow.predictor.empty())
     {
-        const OutcomeDatabase::Results::Shadow& sh = m_results.shadow;
-        os << "shadow " << sh.predictor << " on the same checks (since the start): both fired "
-           << sh.both << ", only the run's " << sh.runOnly << ", only the shadow's "
-           << sh.shadowOnly << ", neither " << sh.neither << "\n";
+        const ShadowCounters& sh = m_results.shadow.counts;
+        os << "shadow " << m_results.shadow.predictor
+           << " on the same checks (since the start): both fired " << sh.both << ", only the run's "
+           << sh.runOnly << ", only the shadow's " << sh.shadowOnly << ", neither " << sh.neither
+           << "\n";
         os << "coordinations after the warm-up by the shadow's decision (ended, % successful):";
         for (auto a : {CoordinationRecord::SHADOW_SAME,
                        CoordinationRecord::SHADOW_EARLIER,

@@ -8,6 +8,7 @@
 
 #include "coordination-record.h"
 #include "lane-change-trigger.h"
+#include "shadow-counters.h"
 #include "trigger-check.h"
 
 #include "ns3/highway-traffic.h"
@@ -54,13 +55,7 @@ class CoordinationController : public Object
     };
 
     /// How often the run's trigger and the shadow's fired on the same checks.
-    struct ShadowCounters
-    {
-        uint64_t both = 0;       //!< both fired
-        uint64_t runOnly = 0;    //!< only the run's predictor fired
-        uint64_t shadowOnly = 0; //!< only the shadow fired
-        uint64_t neither = 0;    //!< neither fired (the pre-filter's rejections included)
-    };
+    using ShadowCounters = ns3::ShadowCounters;
 
     /// Which lane changes may trigger.
     enum Directions

@@ -801,10 +801,10 @@ OutcomeDatabase::CompleteRun(const Run& run, const Results& r)
                          "shadow_only, neither) VALUES (?, ?, ?, ?, ?, ?)");
             sc.Bind(1, run.runId)
                 .Bind(2, r.shadow.predictor)
-                .Bind(3, r.shadow.both)
-                .Bind(4, r.shadow.runOnly)
-                .Bind(5, r.shadow.shadowOnly)
-                .Bind(6, r.shadow.neither)
+                .Bind(3, r.shadow.counts.both)
+                .Bind(4, r.shadow.counts.runOnly)
+                .Bind(5, r.shadow.counts.shadowOnly)
+                .Bind(6, r.shadow.counts.neither)
                 .Run();
             Statement sd(m_db,
                          "INSERT INTO shadow_decisions (run_id, coordination_id, agreement, "

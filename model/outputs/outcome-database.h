@@ -8,6 +8,7 @@
 
 #include "ns3/coordination-record.h"
 #include "ns3/mscm-statistics.h"
+#include "ns3/shadow-counters.h"
 
 #include <cmath>
 #include <cstdint>
@@ -149,11 +150,8 @@ class OutcomeDatabase
         /// The shadow predictor's agreement with the run's trigger (whole run).
         struct Shadow
         {
-            std::string predictor;   //!< its name (empty: no shadow, nothing written)
-            uint64_t both = 0;       //!< checks where both triggers fired
-            uint64_t runOnly = 0;    //!< only the run's fired
-            uint64_t shadowOnly = 0; //!< only the shadow's fired
-            uint64_t neither = 0;    //!< neither fired
+            std::string predictor; //!< its name (empty: no shadow, nothing written)
+            ShadowCounters counts; //!< checks by which of the two triggers fired
         };
 
         Shadow shadow; //!< the shadow predictor's figures
