@@ -21,12 +21,13 @@ include_directories(${SQLite3_INCLUDE_DIRS})
 option(INTENT_SHARING_WERROR "Treat compiler warnings in the intent-sharing module as errors" OFF)
 if(INTENT_SHARING_WERROR)
   add_compile_options(-Werror -Wno-error=deprecated-declarations)
-  # With -march=native (the optimized profile) GCC 12 reports a false "may be used
+  # With -march=native (the optimized profile) GCC 12 reports a false "(may be) used
   # uninitialized" inside its own avx512fintrin.h where Eigen's AVX-512 code is inlined into
-  # ours (GCC bug 105593): a warning there, not an error. The default profile, which the CI's
-  # tests build, still fails on any such warning in the module's code.
+  # ours (GCC bug 105593; "is used" once instrumented for profiling): a warning there, not an
+  # error. The default profile, which the CI's tests build, still fails on any such warning in
+  # the module's code.
   if(NS3_NATIVE_OPTIMIZATIONS)
-    add_compile_options(-Wno-error=maybe-uninitialized)
+    add_compile_options(-Wno-error=maybe-uninitialized -Wno-error=uninitialized)
   endif()
 endif()
 
