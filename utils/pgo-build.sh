@@ -31,6 +31,10 @@ CACHE="$TREE/cmake-cache"
 PROFILES="$CACHE/intent-sharing-pgo"
 PROGRAM="$TREE/build/contrib/intent-sharing/examples/ns3.37-highway-intent-optimized"
 JOBS=${INTENT_SHARING_JOBS:-$(nproc)}
+# ns-3's ./ns3 sets CLICOLOR=1, and ns-3's CMake then compiles everything with
+# -fdiagnostics-color=always; configuring (or letting ninja reconfigure) without it would change
+# every target's flags and rebuild all of ns-3 twice. The same here as for utils/bootstrap.sh.
+export CLICOLOR=1
 
 log() { echo "pgo-build: $*" >&2; }
 die() {
