@@ -186,6 +186,19 @@ LaneChangeTrigger::Snapshot(const PredictedScene& scene,
     return 0;
 }
 
+bool
+LaneChangeTrigger::SafeAndBeneficialAt(const PredictedScene& scene,
+                                       const std::vector<VehicleParams>& types,
+                                       const TrafficStepper& stepper,
+                                       uint32_t k,
+                                       uint32_t targetLane,
+                                       uint32_t rv)
+{
+    const uint32_t i = Snapshot(scene, types, k, targetLane, rv);
+    const MobilModel::Evaluation e = MobilModel::Evaluate(m_snapshot, stepper, i, targetLane);
+    return e.allowed && e.safe && e.IsBeneficial(m_config.benefit);
+}
+
 LaneChangeTrigger::Decision
 LaneChangeTrigger::EvaluateLane(const PredictedScene& scene,
                                 const std::vector<VehicleParams>& types,
@@ -266,9 +279,7 @@ LaneChangeTrigger::EvaluateLane(const PredictedScene& scene,
         {
             break;
         }
-        uint32_t i = Snapshot(scene, types, k, targetLane, rv);
-        MobilModel::Evaluation e = MobilModel::Evaluate(m_snapshot, stepper, i, targetLane);
-        if (e.allowed && e.safe && e.IsBeneficial(m_config.benefit))
+        if (SafeAndBeneficialAt(scene, types, stepper, k, targetLane, rv))
         {
             kStar = k;
             feasible = true;
@@ -286,14 +297,8 @@ LaneChangeTrigger::EvaluateLane(const PredictedScene& scene,
     const auto kKeep = static_cast<uint32_t>(std::lround(m_config.persistence / dt));
     for (uint32_t k = kStar + 1; k <= kStar + kKeep; ++k)
     {
-        if (k >= egoTr.GetN() || egoTr.GetPoint(k).lane != lane0)
-        {
-            d.reason = NOT_PERSISTENT;
-            return d;
-        }
-        uint32_t i = Snapshot(scene, types, k, targetLane, rv);
-        MobilModel::Evaluation e = MobilModel::Evaluate(m_snapshot, stepper, i, targetLane);
-        if (!(e.allowed && e.safe && e.IsBeneficial(m_config.benefit)))
+        if (k >= egoTr.GetN() || egoTr.GetPoint(k).lane != lane0 ||
+            !SafeAndBeneficialAt(scene, types, stepper, k, targetLane, rv))
         {
             d.reason = NOT_PERSISTENT;
             return d;

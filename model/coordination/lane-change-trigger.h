@@ -161,6 +161,23 @@ class LaneChangeTrigger
                       uint32_t rv);
 
     /**
+     * \brief Condition 2's test at one grid point (also the persistence rule's).
+     * \param scene the scene
+     * \param types type table
+     * \param stepper the driving model
+     * \param k grid index
+     * \param targetLane target lane
+     * \param rv scene index of the RV, which follows the RV profile
+     * \return true if the change is allowed, safe and beneficial there
+     */
+    bool SafeAndBeneficialAt(const PredictedScene& scene,
+                             const std::vector<VehicleParams>& types,
+                             const TrafficStepper& stepper,
+                             uint32_t k,
+                             uint32_t targetLane,
+                             uint32_t rv);
+
+    /**
      * \param scene the scene
      * \param rv scene index of the RV
      * \param t time since the start of the scene [s]
