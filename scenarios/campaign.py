@@ -123,8 +123,13 @@ def slug(name, value):
 # The program
 
 
+def tree_dir(profile, root=None):
+    """The managed ns-3 tree of a build profile (utils/bootstrap.sh makes it)."""
+    return os.path.join(root or ROOT, "build", "ns-3.37-%s" % profile)
+
+
 def find_binary(profile):
-    tree = os.path.join(ROOT, "build", "ns-3.37-%s" % profile)
+    tree = tree_dir(profile)
     pattern = os.path.join(tree, "build", "contrib", "intent-sharing", "examples",
                            "ns3.37-%s-%s" % (PROGRAM, profile))
     hits = glob.glob(pattern)
@@ -137,8 +142,7 @@ def find_binary(profile):
 def build_flavour(profile, root=None):
     """How the module of a managed tree is compiled, from its CMake cache: 'ordinary', or
     'profile-guided and link-time optimised (utils/pgo-build.sh)' and the like."""
-    cache = os.path.join(root or ROOT, "build", "ns-3.37-%s" % profile, "cmake-cache",
-                         "CMakeCache.txt")
+    cache = os.path.join(tree_dir(profile, root), "cmake-cache", "CMakeCache.txt")
     values = {}
     try:
         with open(cache) as f:

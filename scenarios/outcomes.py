@@ -182,10 +182,11 @@ def summary(path):
 
 
 def _run_tables(con):
-    """The tables with a run_id column, by name."""
+    """The tables with a run_id column: name -> its columns."""
     names = [r[0] for r in con.execute("SELECT name FROM sqlite_master WHERE type='table' "
                                        "ORDER BY name")]
-    return {t: columns(con, t) for t in names if "run_id" in columns(con, t)}
+    tables = {t: columns(con, t) for t in names}
+    return {t: cols for t, cols in tables.items() if "run_id" in cols}
 
 
 def _rows(con, table, cols, run_id):
