@@ -113,6 +113,7 @@ set(intent_sharing_sources
     model/radio/medium-busy-intervals.cc
     model/radio/dcf-backoff.cc
     model/radio/abstract-wifi-parameters.cc
+    model/radio/periodic-road-index.cc
     model/radio/abstract-wifi-channel.cc
     model/radio/abstract-wifi-net-device.cc
     model/outputs/abstract-channel-metrics-probe.cc
@@ -179,6 +180,7 @@ set(intent_sharing_headers
     model/radio/medium-busy-intervals.h
     model/radio/dcf-backoff.h
     model/radio/abstract-wifi-parameters.h
+    model/radio/periodic-road-index.h
     model/radio/abstract-wifi-channel.h
     model/radio/abstract-wifi-net-device.h
     model/outputs/abstract-channel-metrics-probe.h

@@ -1224,7 +1224,7 @@ class V2xPlanAheadTestCase : public TestCase
   public:
     V2xPlanAheadTestCase()
         : TestCase("intent-v2x: plans from the 4 nearest known vehicles ahead per lane are "
-                   "within 0.5 m and 0.1 m/s of the whole window's in 99 % of plans, and "
+                   "within 0.5 m and 0.1 m per s of the whole window's in 99 % of plans, and "
                    "differ more with 1")
     {
     }

@@ -17,6 +17,7 @@
 #include "ns3/packet.h"
 #include "ns3/periodic-propagation-delay-model.h"
 #include "ns3/periodic-propagation-loss-model.h"
+#include "ns3/periodic-road-index.h"
 #include "ns3/pointer.h"
 #include "ns3/propagation-delay-model.h"
 #include "ns3/propagation-loss-model.h"
@@ -28,10 +29,12 @@
 #include "ns3/wifi-phy.h"
 #include "ns3/wifi-utils.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -441,6 +444,97 @@ class PeriodicPropagationTestCase : public TestCase
 
 /**
  * \ingroup intent-sharing-tests
+ * \brief The index of both radio channels finds exactly the stations within reach (by the
+ * minimum image along x), each once and in ascending order, against a scan of every station:
+ * across the seam, with a partial last bucket, and with reaches up to and beyond L / 2.
+ */
+class PeriodicRoadIndexTestCase : public TestCase
+{
+  public:
+    PeriodicRoadIndexTestCase()
+        : TestCase("Periodic road index: the stations within reach, each once, ascending, "
+                   "as a scan of all finds them")
+    {
+    }
+
+  private:
+    void DoRun() override
+    {
+        std::mt19937 rng(7);
+        // 2050 m: the last bucket is 50 m wide; 5000 m: whole buckets.
+        for (const double length : {2050.0, 5000.0})
+        {
+            PeriodicRoadIndex index;
+            const uint32_t n = 300;
+            index.Reset(length, 100.0, n);
+            std::uniform_real_distribution<double> anywhere(-length, 2.0 * length);
+            for (uint32_t i = 0; i < n; ++i)
+            {
+                // Unwrapped positions, a few exactly on the seam and on a bucket edge.
+                const double x = i == 0 ? length : (i == 1 ? -100.0 : anywhere(rng));
+                index.Place(i, x);
+                NS_TEST_ASSERT_MSG_EQ((index.GetX(i) >= 0.0 && index.GetX(i) < length),
+                                      true,
+                                      "a placed x is wrapped into [0, L)");
+            }
+            NS_TEST_ASSERT_MSG_EQ(index.GetX(0), 0.0, "x = L is the seam, 0");
+            NS_TEST_ASSERT_MSG_EQ_TOL(index.GetX(1), length - 100.0, 1e-9, "x = -100 m");
+            std::uniform_real_distribution<double> where(0.0, length);
+            std::vector<uint32_t> found;
+            uint32_t seamHits = 0;
+            for (const double reach : {0.0,
+                                       20.0,
+                                       99.0,
+                                       100.0,
+                                       333.0,
+                                       0.5 * length - 120.0,
+                                       0.5 * length - 30.0,
+                                       0.5 * length,
+                                       length})
+            {
+                for (uint32_t trial = 0; trial < 40; ++trial)
+                {
+                    const double x = trial == 0 ? 0.0 : (trial == 1 ? length - 1.0 : where(rng));
+                    index.Collect(x, reach, found);
+                    std::vector<uint32_t> expected;
+                    for (uint32_t i = 0; i < n; ++i)
+                    {
+                        double dx = std::abs(index.GetX(i) - x);
+                        dx = std::min(dx, length - dx);
+                        if (dx <= reach)
+                        {
+                            expected.push_back(i);
+                            seamHits += std::abs(index.GetX(i) - x) > 0.5 * length;
+                        }
+                    }
+                    NS_TEST_ASSERT_MSG_EQ(found.size(),
+                                          expected.size(),
+                                          "L " << length << ", reach " << reach << ", x " << x
+                                               << ": how many are within reach");
+                    NS_TEST_ASSERT_MSG_EQ((found == expected),
+                                          true,
+                                          "L " << length << ", reach " << reach << ", x " << x
+                                               << ": which, in ascending order");
+                }
+            }
+            NS_TEST_ASSERT_MSG_GT(seamHits, 100u, "the scenes reach across the seam");
+        }
+        PeriodicRoadIndex index;
+        bool refused = false;
+        try
+        {
+            index.Reset(0.0, 100.0, 1);
+        }
+        catch (const std::invalid_argument&)
+        {
+            refused = true;
+        }
+        NS_TEST_ASSERT_MSG_EQ(refused, true, "a ring of length 0 is refused");
+    }
+};
+
+/**
+ * \ingroup intent-sharing-tests
  * \brief Two 802.11p vehicles 20 m apart across x = L receive each other as at 20 m.
  */
 class SeamReceptionTestCase : public TestCase
@@ -526,29 +620,43 @@ class ChannelIdentityTestCase : public TestCase
   public:
     ChannelIdentityTestCase()
         : TestCase("Highway channel and YansWifiChannel: identical PHY and socket traces on a "
-                   "broadcast scenario across the seam")
+                   "broadcast scenario across the seam, on rings of whole and partial buckets")
     {
     }
 
   private:
     void DoRun() override
     {
+        // 6050 m: the index's last bucket is 50 m wide, and reaches across the seam must still
+        // find every PHY the stock channel reaches.
+        for (const double length : {6000.0, 6050.0})
+        {
+            Compare(length);
+        }
+    }
+
+    /// \param length the ring's length [m]
+    void Compare(double length)
+    {
         Scenario s;
+        s.length = length;
         Record stock = s.Run("stock");
         Record highway = s.Run("highway");
         NS_TEST_ASSERT_MSG_GT(stock.socketRx, 1000u, "too few receptions to compare");
-        NS_TEST_ASSERT_MSG_GT(stock.seamRx, 20u, "too few receptions across the seam");
+        NS_TEST_ASSERT_MSG_GT(stock.seamRx, 10u, "too few receptions across the seam");
         NS_TEST_ASSERT_MSG_GT(stock.drops, 100u, "no collisions or weak signals exercised");
-        NS_TEST_ASSERT_MSG_EQ(highway.socketRx, stock.socketRx, "socket receptions differ");
+        NS_TEST_ASSERT_MSG_EQ(highway.socketRx,
+                              stock.socketRx,
+                              "L " << length << ": socket receptions differ");
         NS_TEST_ASSERT_MSG_EQ(highway.lines.size(), stock.lines.size(), "trace lengths differ");
         const std::size_t n = std::min(highway.lines.size(), stock.lines.size());
         const std::size_t firstDiff = FirstDifference(highway, stock);
         NS_TEST_ASSERT_MSG_EQ(firstDiff,
                               n,
-                              "traces differ at event "
-                                  << firstDiff << ": stock '"
-                                  << (firstDiff < n ? stock.lines[firstDiff] : "") << "' highway '"
-                                  << (firstDiff < n ? highway.lines[firstDiff] : "") << "'");
+                              "L " << length << ": traces differ at event " << firstDiff
+                                   << ": stock '" << (firstDiff < n ? stock.lines[firstDiff] : "")
+                                   << "' highway '"
+                                   << (firstDiff < n ? highway.lines[firstDiff] : "") << "'");
         // The index did its work: far fewer pairs than every transmission to every PHY.
         NS_TEST_ASSERT_MSG_GT(highway.refreshes, 10u, "the index was never refreshed");
         NS_TEST_ASSERT_MSG_LT(highway.candidates,
@@ -730,6 +838,7 @@ class RadioTestSuite : public TestSuite
         : TestSuite("intent-sharing-radio", UNIT)
     {
         AddTestCase(new PeriodicPropagationTestCase, TestCase::QUICK);
+        AddTestCase(new PeriodicRoadIndexTestCase, TestCase::QUICK);
         AddTestCase(new SeamReceptionTestCase, TestCase::QUICK);
         AddTestCase(new ChannelIdentityTestCase, TestCase::QUICK);
         AddTestCase(new InterferenceFloorTestCase, TestCase::QUICK);

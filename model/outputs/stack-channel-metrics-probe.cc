@@ -312,8 +312,6 @@ StackChannelMetricsProbe::Attach(Ptr<ChannelMetrics> metrics,
         last->SetNext(recorder);
         m_recorder = recorder;
     }
-    const auto nBuckets = static_cast<std::size_t>(std::ceil(m_length / m_bucketWidth));
-    m_buckets.assign(std::max<std::size_t>(nBuckets, 1), {});
 }
 
 double
@@ -333,43 +331,11 @@ StackChannelMetricsProbe::RefreshIndex(int64_t now)
         return;
     }
     m_refreshed = now;
-    for (auto& b : m_buckets)
-    {
-        b.clear();
-    }
-    const std::size_t n = m_buckets.size();
+    m_index.Reset(m_length, m_bucketWidth, m_nodes.size());
     for (uint32_t k = 0; k < m_nodes.size(); ++k)
     {
-        double x = std::fmod(m_nodes[k].mobility->GetPosition().x, m_length);
-        if (x < 0.0)
-        {
-            x += m_length;
-        }
-        m_buckets[std::min(static_cast<std::size_t>(x / m_bucketWidth), n - 1)].push_back(k);
+        m_index.Place(k, m_nodes[k].mobility->GetPosition().x);
     }
-}
-
-void
-StackChannelMetricsProbe::CollectCandidates(double x, double reach)
-{
-    m_candidates.clear();
-    const auto n = static_cast<int64_t>(m_buckets.size());
-    const auto first = static_cast<int64_t>(std::floor((x - reach) / m_bucketWidth));
-    const auto last = static_cast<int64_t>(std::floor((x + reach) / m_bucketWidth));
-    if (2.0 * reach >= m_length || last - first + 1 >= n)
-    {
-        for (uint32_t k = 0; k < m_nodes.size(); ++k)
-        {
-            m_candidates.push_back(k);
-        }
-        return;
-    }
-    for (int64_t b = first; b <= last; ++b)
-    {
-        const auto& bucket = m_buckets[static_cast<std::size_t>(((b % n) + n) % n)];
-        m_candidates.insert(m_candidates.end(), bucket.begin(), bucket.end());
-    }
-    std::sort(m_candidates.begin(), m_candidates.end());
 }
 
 void
@@ -426,7 +392,9 @@ StackChannelMetricsProbe::TxBegin(uint32_t k,
     m_scan = 0;
     m_currentPsdu = PeekPointer(psdu);
     RefreshIndex(t);
-    CollectCandidates(frame.position.x, m_maxDistance + m_margin);
+    // The stored x are within IndexMargin of the truth: every node nearer than MaxDistance is
+    // among these.
+    m_index.Collect(m_index.Wrap(frame.position.x), m_maxDistance + m_margin, m_candidates);
     for (uint32_t j : m_candidates)
     {
         if (j == k)

@@ -11,6 +11,7 @@
 #include "ns3/net-device-container.h"
 #include "ns3/nstime.h"
 #include "ns3/object.h"
+#include "ns3/periodic-road-index.h"
 #include "ns3/vector.h"
 #include "ns3/wifi-phy-common.h"
 #include "ns3/wifi-phy-state.h"
@@ -44,7 +45,7 @@ class WifiTxVector;
  *   is an MSCM frame (LLC/SNAP EtherType Protocol) whose mSCMType byte says Intent.
  * - Potential receivers: every other node within ChannelMetrics' MaxDistance of the sender at
  *   PhyTxPsduBegin, distance to the minimum image on the periodic road
- *   (PeriodicPropagationLossModel::MinimumImage), found through a bucket index along x that is
+ *   (PeriodicPropagationLossModel::MinimumImage), found through a PeriodicRoadIndex that is
  *   refreshed when a node may have moved IndexMargin (at MaxSpeed).
  * - Which signals reached which PHY, at what power (BELOW_SENSITIVITY, and the interference
  *   behind the collision / propagation split): the HighwayWifiChannel "Signal" trace for the
@@ -241,9 +242,6 @@ class StackChannelMetricsProbe : public Object
     /// \brief Rebuilds the bucket index if a node may have moved IndexMargin since.
     void RefreshIndex(int64_t now);
 
-    /// \brief Fills m_candidates with the node indices within reach of x, ascending.
-    void CollectCandidates(double x, double reach);
-
     Ptr<ChannelMetrics> m_metrics;            //!< the metrics
     Ptr<PeriodicPropagationLossModel> m_loss; //!< the loss (road length, recorder)
     Ptr<PropagationLossModel> m_recorder;     //!< stock: the loss recorder
@@ -261,18 +259,18 @@ class StackChannelMetricsProbe : public Object
     std::vector<uint32_t> m_kOfNode; //!< node id -> index (or UINT32_MAX)
     std::unordered_map<const MobilityModel*, uint32_t> m_kOfMobility; //!< mobility -> index
     std::vector<Frame> m_frames;                                      //!< frame pool
-    std::vector<uint32_t> m_active;               //!< pool indices of frames on the air
-    std::vector<uint32_t> m_free;                 //!< free pool indices
-    int64_t m_current;                            //!< pool index of the frame being sent
-    const WifiPsdu* m_currentPsdu;                //!< the PSDU of the frame being sent
-    uint32_t m_scan;                              //!< IndexOf: where to search on
-    std::vector<uint32_t> m_recent;               //!< reported frames kept as interference
-    double m_lastWidthDb;                         //!< stock: width scaling of the sensitivity
-    std::vector<std::vector<uint32_t>> m_buckets; //!< node indices by bucket along x
-    std::vector<uint32_t> m_candidates;           //!< scratch
-    std::vector<Overlap> m_overlap;               //!< scratch
-    int64_t m_refreshed;                          //!< last index refresh [ns] (-1: never)
-    double m_bucketWidth;                         //!< bucket width [m]
+    std::vector<uint32_t> m_active;     //!< pool indices of frames on the air
+    std::vector<uint32_t> m_free;       //!< free pool indices
+    int64_t m_current;                  //!< pool index of the frame being sent
+    const WifiPsdu* m_currentPsdu;      //!< the PSDU of the frame being sent
+    uint32_t m_scan;                    //!< IndexOf: where to search on
+    std::vector<uint32_t> m_recent;     //!< reported frames kept as interference
+    double m_lastWidthDb;               //!< stock: width scaling of the sensitivity
+    PeriodicRoadIndex m_index;          //!< node indices by x (at refresh)
+    std::vector<uint32_t> m_candidates; //!< scratch
+    std::vector<Overlap> m_overlap;     //!< scratch
+    int64_t m_refreshed;                //!< last index refresh [ns] (-1: never)
+    double m_bucketWidth;               //!< bucket width [m]
 };
 
 } // namespace ns3

@@ -99,7 +99,6 @@ AbstractWifiChannel::GetTypeId()
 AbstractWifiChannel::AbstractWifiChannel()
     : m_serial(0),
       m_stale(true),
-      m_length(5000.0),
       m_bucketWidth(100.0),
       m_margin(50.0),
       m_maxSpeed(70.0),
@@ -241,10 +240,7 @@ AbstractWifiChannel::RefreshIfStale()
     }
     NS_ABORT_MSG_IF(!m_loss, "AbstractWifiChannel: no PropagationLossModel");
     NS_ABORT_MSG_IF(!m_delay, "AbstractWifiChannel: no PropagationDelayModel");
-    m_length = m_loss->GetRoadLength();
-    const auto nBuckets = static_cast<std::size_t>(std::ceil(m_length / m_bucketWidth));
-    m_buckets.assign(nBuckets, std::vector<uint32_t>());
-    m_x.resize(m_stations.size());
+    m_index.Reset(m_loss->GetRoadLength(), m_bucketWidth, m_stations.size());
     double maxZ = -std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < m_stations.size(); ++i)
     {
@@ -264,10 +260,7 @@ AbstractWifiChannel::RefreshIfStale()
         NS_ABORT_MSG_IF(st.mobility->GetVelocity().GetLength() > m_maxSpeed,
                         "AbstractWifiChannel: a node moves faster than MaxSpeed ("
                             << m_maxSpeed << " m/s); raise MaxSpeed");
-        const double x = WrapX(p.x);
-        m_x[i] = x;
-        m_buckets[std::min(static_cast<std::size_t>(x / m_bucketWidth), nBuckets - 1)].push_back(
-            static_cast<uint32_t>(i));
+        m_index.Place(static_cast<uint32_t>(i), p.x);
         maxZ = std::max(maxZ, p.z);
     }
     if (maxZ != m_maxZ)
@@ -277,44 +270,6 @@ AbstractWifiChannel::RefreshIfStale()
     m_maxZ = maxZ;
     m_refreshed = now;
     m_stale = false;
-}
-
-double
-AbstractWifiChannel::WrapX(double x) const
-{
-    const double w = x - m_length * std::floor(x / m_length);
-    return w < m_length ? w : 0.0;
-}
-
-void
-AbstractWifiChannel::CollectCandidates(double x, double reach)
-{
-    m_candidates.clear();
-    const std::size_t nBuckets = m_buckets.size();
-    if (2.0 * reach >= m_length)
-    {
-        for (std::size_t i = 0; i < m_stations.size(); ++i)
-        {
-            m_candidates.push_back(static_cast<uint32_t>(i));
-        }
-        return;
-    }
-    const auto first = static_cast<int64_t>(std::floor((x - reach) / m_bucketWidth));
-    const auto last = static_cast<int64_t>(std::floor((x + reach) / m_bucketWidth));
-    const auto n = static_cast<int64_t>(nBuckets);
-    for (int64_t k = first; k <= last && k < first + n; ++k)
-    {
-        for (uint32_t i : m_buckets[static_cast<std::size_t>(((k % n) + n) % n)])
-        {
-            double dx = std::abs(m_x[i] - x);
-            dx = std::min(dx, m_length - dx);
-            if (dx <= reach)
-            {
-                m_candidates.push_back(i);
-            }
-        }
-    }
-    std::sort(m_candidates.begin(), m_candidates.end());
 }
 
 void
@@ -381,7 +336,8 @@ AbstractWifiChannel::PowerAt(Transmission& tx, uint32_t station, int64_t entry, 
     {
         ++m_evaluations;
         const Vector pos = st.mobility->GetPosition();
-        const Vector image = PeriodicPropagationLossModel::MinimumImage(tx.position, pos, m_length);
+        const Vector image =
+            PeriodicPropagationLossModel::MinimumImage(tx.position, pos, m_index.GetLength());
         bool below;
         const double w = RxPowerW(m_stations[tx.sender],
                                   tx.position,
@@ -405,9 +361,7 @@ AbstractWifiChannel::PowerAt(Transmission& tx, uint32_t station, int64_t entry, 
 bool
 AbstractWifiChannel::OutOfReach(const Transmission& tx, uint32_t station) const
 {
-    double dx = std::abs(m_x[station] - tx.x);
-    dx = std::min(dx, m_length - dx);
-    return dx > m_sensitivityRange + m_margin;
+    return m_index.Distance(station, tx.x) > m_sensitivityRange + m_margin;
 }
 
 void
@@ -797,7 +751,7 @@ AbstractWifiChannel::Transmit(uint32_t station,
     tx->duration = duration;
     tx->packet = packet;
     tx->protocol = protocol;
-    tx->x = WrapX(tx->position.x);
+    tx->x = m_index.Wrap(tx->position.x);
     Prune();
     if (!m_slotPool.empty())
     {
@@ -818,9 +772,8 @@ AbstractWifiChannel::Transmit(uint32_t station,
     {
         if (other->start + other->duration + m_maxDelay + m_maxDelay > now)
         {
-            double dx = std::abs(other->x - senderX);
-            dx = std::min(dx, m_length - dx);
-            if (dx <= interferenceReach)
+            if (PeriodicRoadIndex::RingDistance(other->x, senderX, m_index.GetLength()) <=
+                interferenceReach)
             {
                 other->overlapped = true;
                 tx->overlapped = true;
@@ -836,7 +789,7 @@ AbstractWifiChannel::Transmit(uint32_t station,
         m_changed.push_back(station);
     }
 
-    CollectCandidates(WrapX(tx->position.x), reach);
+    m_index.Collect(tx->x, reach, m_candidates);
     tx->rx.reserve(m_candidates.size());
     for (uint32_t c : m_candidates)
     {
@@ -847,7 +800,8 @@ AbstractWifiChannel::Transmit(uint32_t station,
         Station& st = m_stations[c];
         const Vector pos = st.mobility->GetPosition();
         double dx = std::abs(pos.x - tx->position.x);
-        dx = std::min(std::fmod(dx, m_length), m_length - std::fmod(dx, m_length));
+        const double length = m_index.GetLength();
+        dx = std::min(std::fmod(dx, length), length - std::fmod(dx, length));
         const double dy = pos.y - tx->position.y;
         const double dz = pos.z - tx->position.z;
         const double distance = std::sqrt(dx * dx + dy * dy);

@@ -8,6 +8,7 @@
 
 #include "abstract-wifi-parameters.h"
 #include "medium-busy-intervals.h"
+#include "periodic-road-index.h"
 
 #include "ns3/channel.h"
 #include "ns3/mac48-address.h"
@@ -276,7 +277,7 @@ class AbstractWifiChannel : public Channel
         Ptr<const Packet> packet;  //!< the payload
         uint16_t protocol;         //!< its protocol number
         std::vector<Reception> rx; //!< by station, ascending
-        double x = 0.0;            //!< the sender's x on the road at the start (WrapX) [m]
+        double x = 0.0;            //!< the sender's x on the road at the start (wrapped) [m]
         /// By station index: its entry in rx, or the power of a weak signal computed later
         /// (valid where the slot's serial is this transmission's: buffers are reused unfilled)
         std::vector<Slot> slots;
@@ -479,45 +480,30 @@ class AbstractWifiChannel : public Channel
     /// \brief Rebuilds the spatial index if a station may have moved beyond its margin.
     void RefreshIfStale();
 
-    /**
-     * \brief Fills m_candidates with the stations within reach of x, ascending.
-     * \param x the transmitter's x [m]
-     * \param reach the horizontal reach [m]
-     */
-    void CollectCandidates(double x, double reach);
-
-    /**
-     * \param x a coordinate [m]
-     * \return x wrapped into [0, L)
-     */
-    double WrapX(double x) const;
-
     /// \brief Drops the transmissions no frame can still overlap.
     void Prune();
 
-    AbstractWifiParameters m_p;                   //!< radio parameters
-    Ptr<PeriodicPropagationLossModel> m_loss;     //!< loss
-    Ptr<PeriodicPropagationDelayModel> m_delay;   //!< delay
-    Ptr<UniformRandomVariable> m_random;          //!< reception draws
-    std::vector<Station> m_stations;              //!< stations by index
-    std::deque<Ptr<Transmission>> m_recent;       //!< transmissions that may overlap
-    std::vector<std::vector<Slot>> m_slotPool;    //!< slot buffers of pruned transmissions
-    uint64_t m_serial;                            //!< next transmission serial
-    std::vector<std::vector<uint32_t>> m_buckets; //!< stations by bucket along x
-    std::vector<double> m_x;                      //!< their wrapped x at refresh [m]
-    std::vector<uint32_t> m_candidates;           //!< scratch
-    std::vector<Piece> m_pieces;                  //!< scratch
-    mutable std::vector<Time> m_cuts;             //!< scratch of SuccessRate
-    mutable std::array<uint64_t, 2> m_rates{};    //!< payload and L-SIG data rates [b/s]
-    mutable std::array<WifiMode, 2> m_rateModes;  //!< the modes m_rates were asked of
-    mutable std::array<bool, 2> m_rateKnown{};    //!< m_rates[k] is m_rateModes[k]'s
+    AbstractWifiParameters m_p;                  //!< radio parameters
+    Ptr<PeriodicPropagationLossModel> m_loss;    //!< loss
+    Ptr<PeriodicPropagationDelayModel> m_delay;  //!< delay
+    Ptr<UniformRandomVariable> m_random;         //!< reception draws
+    std::vector<Station> m_stations;             //!< stations by index
+    std::deque<Ptr<Transmission>> m_recent;      //!< transmissions that may overlap
+    std::vector<std::vector<Slot>> m_slotPool;   //!< slot buffers of pruned transmissions
+    uint64_t m_serial;                           //!< next transmission serial
+    PeriodicRoadIndex m_index;                   //!< stations by x at refresh
+    std::vector<uint32_t> m_candidates;          //!< scratch
+    std::vector<Piece> m_pieces;                 //!< scratch
+    mutable std::vector<Time> m_cuts;            //!< scratch of SuccessRate
+    mutable std::array<uint64_t, 2> m_rates{};   //!< payload and L-SIG data rates [b/s]
+    mutable std::array<WifiMode, 2> m_rateModes; //!< the modes m_rates were asked of
+    mutable std::array<bool, 2> m_rateKnown{};   //!< m_rates[k] is m_rateModes[k]'s
     /// per header flag, by bits: lowest SNR at which the error model gives exactly 1 (NaN:
     /// not yet searched)
     mutable std::array<std::vector<double>, 2> m_certain;
     std::vector<uint32_t> m_changed; //!< scratch: stations to notify
     Time m_refreshed;                //!< last index refresh
     bool m_stale;                    //!< index must be rebuilt
-    double m_length;                 //!< period L [m]
     double m_bucketWidth;            //!< bucket width [m]
     double m_margin;                 //!< index margin [m]
     double m_maxSpeed;               //!< speed bound [m/s]

@@ -114,7 +114,6 @@ HighwayWifiChannel::GetTypeId()
 
 HighwayWifiChannel::HighwayWifiChannel()
     : m_loneCcaWidth(0),
-      m_length(5000.0),
       m_bucketWidth(100.0),
       m_margin(50.0),
       m_maxSpeed(70.0),
@@ -159,7 +158,7 @@ HighwayWifiChannel::DoDispose()
     }
     m_mobility.clear();
     m_phys.clear();
-    m_buckets.clear();
+    m_index = PeriodicRoadIndex();
     m_onAir.clear();
     m_spare.clear();
     m_loss = nullptr;
@@ -257,13 +256,6 @@ HighwayWifiChannel::GetRefreshes() const
     return m_refreshes;
 }
 
-double
-HighwayWifiChannel::WrapX(double x) const
-{
-    double w = x - m_length * std::floor(x / m_length);
-    return w < m_length ? w : 0.0;
-}
-
 void
 HighwayWifiChannel::NotifyCourseChange(Ptr<const MobilityModel> mobility)
 {
@@ -288,19 +280,9 @@ HighwayWifiChannel::Refresh()
     NS_ABORT_MSG_IF(!m_loss, "HighwayWifiChannel: no PropagationLossModel");
     NS_ABORT_MSG_IF(!m_delay, "HighwayWifiChannel: no PropagationDelayModel");
     ++m_refreshes;
-    m_length = m_loss->GetRoadLength();
-    std::size_t nBuckets = static_cast<std::size_t>(std::ceil(m_length / m_bucketWidth));
-    if (m_buckets.size() != nBuckets)
-    {
-        m_buckets.assign(nBuckets, std::vector<uint32_t>());
-    }
-    for (auto& bucket : m_buckets)
-    {
-        bucket.clear();
-    }
     std::size_t known = m_mobility.size();
     m_mobility.resize(m_phys.size());
-    m_x.resize(m_phys.size());
+    m_index.Reset(m_loss->GetRoadLength(), m_bucketWidth, m_phys.size());
     m_context.resize(m_phys.size());
     m_loneCcaWidth = 0; // recomputed at the next transmission
     m_minThresholdDbm = std::numeric_limits<double>::infinity();
@@ -331,11 +313,9 @@ HighwayWifiChannel::Refresh()
                         "HighwayWifiChannel: a node moves at "
                             << speed << " m/s, above the MaxSpeed attribute (" << m_maxSpeed
                             << " m/s); raise MaxSpeed");
-        m_x[i] = WrapX(position.x);
         Ptr<WifiNetDevice> device = m_phys[i]->GetDevice();
         m_context[i] = device && device->GetNode() ? device->GetNode()->GetId() : 0xffffffff;
-        std::size_t b = std::min(static_cast<std::size_t>(m_x[i] / m_bucketWidth), nBuckets - 1);
-        m_buckets[b].push_back(static_cast<uint32_t>(i));
+        m_index.Place(static_cast<uint32_t>(i), position.x);
         m_minThresholdDbm =
             std::min(m_minThresholdDbm, m_phys[i]->GetRxSensitivity() - m_phys[i]->GetRxGain());
         m_maxRxGain = std::max(m_maxRxGain, m_phys[i]->GetRxGain());
@@ -345,46 +325,6 @@ HighwayWifiChannel::Refresh()
     m_rangeTxPower = std::numeric_limits<double>::quiet_NaN();
     m_refreshed = Simulator::Now();
     m_stale = false;
-}
-
-void
-HighwayWifiChannel::CollectCandidates(double x, double reach)
-{
-    m_candidates.clear();
-    std::size_t n = m_phys.size();
-    std::size_t nBuckets = m_buckets.size();
-    double lo = x - reach;
-    double hi = x + reach;
-    auto first = static_cast<int64_t>(std::floor(lo / m_bucketWidth));
-    auto last = static_cast<int64_t>(std::floor(hi / m_bucketWidth));
-    if (2.0 * reach >= m_length || last - first + 1 >= static_cast<int64_t>(nBuckets))
-    {
-        // The reach covers the whole ring: every PHY, already in order.
-        for (std::size_t i = 0; i < n; ++i)
-        {
-            m_candidates.push_back(static_cast<uint32_t>(i));
-        }
-        return;
-    }
-    for (int64_t k = first; k <= last; ++k)
-    {
-        auto b = static_cast<std::size_t>(
-            ((k % static_cast<int64_t>(nBuckets)) + static_cast<int64_t>(nBuckets)) %
-            static_cast<int64_t>(nBuckets));
-        for (uint32_t i : m_buckets[b])
-        {
-            // Minimum-image distance along x from the stored position.
-            double dx = std::abs(m_x[i] - x);
-            dx = std::min(dx, m_length - dx);
-            if (dx <= reach)
-            {
-                m_candidates.push_back(i);
-            }
-        }
-    }
-    // YansWifiChannel visits the PHYs in the order they were added; equal-time events run in
-    // the order they were scheduled, so the same order gives the same simulation.
-    std::sort(m_candidates.begin(), m_candidates.end());
 }
 
 void
@@ -411,7 +351,9 @@ HighwayWifiChannel::Send(Ptr<HighwayWifiPhy> sender, Ptr<const WifiPpdu> ppdu, d
         m_rangeThreshold = threshold;
     }
     Vector senderPosition = senderMobility->GetPosition();
-    CollectCandidates(WrapX(senderPosition.x), m_range + m_margin);
+    // YansWifiChannel visits the PHYs in the order they were added; equal-time events run in
+    // the order they were scheduled, so the same (ascending) order gives the same simulation.
+    m_index.Collect(m_index.Wrap(senderPosition.x), m_range + m_margin, m_candidates);
 
     // Asked once here rather than by every receiver.
     Ptr<Transmission> tx = Create<Transmission>();

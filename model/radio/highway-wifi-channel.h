@@ -6,6 +6,8 @@
 #ifndef INTENT_SHARING_HIGHWAY_WIFI_CHANNEL_H
 #define INTENT_SHARING_HIGHWAY_WIFI_CHANNEL_H
 
+#include "periodic-road-index.h"
+
 #include "ns3/channel.h"
 #include "ns3/nstime.h"
 #include "ns3/simple-ref-count.h"
@@ -238,32 +240,17 @@ class HighwayWifiChannel : public Channel
     /// \brief Marks the index stale (a course change).
     void NotifyCourseChange(Ptr<const MobilityModel> mobility);
 
-    /**
-     * \brief Fills m_candidates with the indices of the PHYs within reach of x, ascending.
-     * \param x the transmitter's x [m]
-     * \param reach the horizontal reach [m]
-     */
-    void CollectCandidates(double x, double reach);
-
-    /**
-     * \param x a coordinate [m]
-     * \return x wrapped into [0, L)
-     */
-    double WrapX(double x) const;
-
     std::vector<Ptr<HighwayWifiPhy>> m_phys;            //!< PHYs, in the order they were added
     std::vector<Ptr<MobilityModel>> m_mobility;         //!< their mobility models (at refresh)
-    std::vector<double> m_x;                            //!< their wrapped x (at refresh) [m]
     std::vector<uint32_t> m_context;                    //!< their node ids (reception context)
     std::vector<double> m_loneCcaW;                     //!< per PHY: a lone signal this strong [W]
                                                         //!< sets CCA busy (lazy interference)
     uint16_t m_loneCcaWidth;                            //!< transmission width of m_loneCcaW
-    std::vector<std::vector<uint32_t>> m_buckets;       //!< PHY indices by bucket along x
+    PeriodicRoadIndex m_index;                          //!< PHY indices by x (at refresh)
     std::vector<uint32_t> m_candidates;                 //!< scratch: candidates of one transmission
     Ptr<PeriodicPropagationLossModel> m_loss;           //!< propagation loss
     Ptr<PropagationDelayModel> m_delay;                 //!< propagation delay
     Ptr<PeriodicPropagationDelayModel> m_periodicDelay; //!< m_delay if periodic, else null
-    double m_length;                                    //!< period L along x [m]
     double m_bucketWidth;                               //!< bucket width [m]
     double m_margin;                                    //!< index margin [m]
     double m_maxSpeed;                                  //!< speed bound [m/s]

@@ -1,0 +1,119 @@
+/*
+ * SPDX-License-Identifier: GPL-2.0-only
+ * Copyright (c) 2026 The intent-sharing authors (see AUTHORS)
+ */
+
+#include "periodic-road-index.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace ns3
+{
+
+void
+PeriodicRoadIndex::Reset(double length, double bucketWidth, std::size_t stations)
+{
+    if (!(length > 0.0) || !std::isfinite(length) || !(bucketWidth > 0.0))
+    {
+        throw std::invalid_argument(
+            "PeriodicRoadIndex: the length must be finite and > 0 m, the bucket width > 0 m");
+    }
+    m_length = length;
+    m_bucketWidth = bucketWidth;
+    const auto nBuckets = static_cast<std::size_t>(std::ceil(length / bucketWidth));
+    m_buckets.resize(nBuckets);
+    for (auto& bucket : m_buckets)
+    {
+        bucket.clear();
+    }
+    m_x.assign(stations, 0.0);
+}
+
+double
+PeriodicRoadIndex::Wrap(double x) const
+{
+    const double w = x - m_length * std::floor(x / m_length);
+    return w < m_length ? w : 0.0;
+}
+
+double
+PeriodicRoadIndex::RingDistance(double a, double b, double length)
+{
+    const double dx = std::abs(a - b);
+    return std::min(dx, length - dx);
+}
+
+void
+PeriodicRoadIndex::Place(uint32_t i, double x)
+{
+    const double w = Wrap(x);
+    m_x[i] = w;
+    m_buckets[std::min(static_cast<std::size_t>(w / m_bucketWidth), m_buckets.size() - 1)]
+        .push_back(i);
+}
+
+void
+PeriodicRoadIndex::CollectBuckets(std::size_t first,
+                                  std::size_t last,
+                                  double x,
+                                  double reach,
+                                  std::vector<uint32_t>& out) const
+{
+    for (std::size_t k = first; k <= last; ++k)
+    {
+        for (uint32_t i : m_buckets[k])
+        {
+            if (RingDistance(m_x[i], x, m_length) <= reach)
+            {
+                out.push_back(i);
+            }
+        }
+    }
+}
+
+void
+PeriodicRoadIndex::Collect(double x, double reach, std::vector<uint32_t>& out) const
+{
+    out.clear();
+    if (2.0 * reach >= m_length)
+    {
+        // No point of the ring is farther than L / 2: every station, already in order.
+        for (std::size_t i = 0; i < m_x.size(); ++i)
+        {
+            out.push_back(static_cast<uint32_t>(i));
+        }
+        return;
+    }
+    // [x - reach, x + reach] on the ring: one interval of [0, L), or two where it crosses the
+    // seam ([0, b] and [a, L)). The buckets are cut from 0 (the last one may be narrower), so
+    // each interval is cut at the seam before it is mapped to buckets.
+    const std::size_t last = m_buckets.size() - 1;
+    const auto bucketOf = [this, last](double p) {
+        return std::min(static_cast<std::size_t>(p / m_bucketWidth), last);
+    };
+    const double lo = x - reach;
+    const double hi = x + reach;
+    if (lo >= 0.0 && hi < m_length)
+    {
+        CollectBuckets(bucketOf(lo), bucketOf(hi), x, reach, out);
+    }
+    else
+    {
+        const std::size_t b = bucketOf(hi < m_length ? hi : hi - m_length);
+        const std::size_t a = bucketOf(lo >= 0.0 ? lo : lo + m_length);
+        if (a <= b)
+        {
+            CollectBuckets(0, last, x, reach, out); // the two ends share a bucket
+        }
+        else
+        {
+            CollectBuckets(0, b, x, reach, out);
+            CollectBuckets(a, last, x, reach, out);
+        }
+    }
+    std::sort(out.begin(), out.end());
+}
+
+} // namespace ns3
