@@ -103,7 +103,6 @@ import re
 import shlex
 import signal
 import socket
-import subprocess
 import sys
 import time
 import warnings
@@ -892,13 +891,7 @@ def wait_slurm(st, job, budget, log):
     start = time.time()
     last = None
     while True:
-        try:
-            out = subprocess.run(["squeue", "-h", "-j", job, "-o", "%T"], timeout=60,
-                                 stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
-                                 universal_newlines=True)
-            queued = out.returncode == 0 and out.stdout.strip() != ""
-        except subprocess.TimeoutExpired:
-            queued = True
+        queued = campaign.slurm_job_queued(job)
         text = ", ".join("%d %s" % (n, k) for k, n in sorted(trial_counts(study).items()))
         if text != last:
             log("calibrate: trials: %s after %s" % (text, campaign.fmt_time(time.time() - start)))

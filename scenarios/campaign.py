@@ -243,13 +243,7 @@ class Campaign:
             except (OSError, ValueError):
                 return False
         if kind == "slurm":
-            try:
-                out = subprocess.run(["squeue", "-h", "-j", ident, "-o", "%T"], timeout=30,
-                                     stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
-                                     universal_newlines=True)
-            except (OSError, subprocess.TimeoutExpired):
-                return True  # no squeue here: trust the database
-            return out.returncode == 0 and out.stdout.strip() != ""
+            return slurm_job_queued(ident, timeout=30)
         return False
 
     def counts(self):
@@ -299,14 +293,31 @@ _LOCK = threading.Lock()
 _CHILDREN = set()
 
 
-def stop_children(signum, frame):
+def terminate_children():
+    """SIGTERM to the process group of every run still going."""
     with _LOCK:
         for p in list(_CHILDREN):
             try:
                 os.killpg(p.pid, signal.SIGTERM)
             except OSError:
                 pass
+
+
+def stop_children(signum, frame):
+    terminate_children()
     raise KeyboardInterrupt
+
+
+def slurm_job_queued(job, timeout=60):
+    """True while SLURM job (or array) `job` is in the queue, and when squeue cannot answer
+    (absent, or no answer within `timeout` s): then the caller trusts what it has."""
+    try:
+        out = subprocess.run(["squeue", "-h", "-j", job, "-o", "%T"], timeout=timeout,
+                             stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
+                             universal_newlines=True)
+    except (OSError, subprocess.TimeoutExpired):
+        return True
+    return out.returncode == 0 and out.stdout.strip() != ""
 
 
 def lock(campaign):
@@ -362,12 +373,7 @@ def run_local(campaign, todo, jobs):
                             fmt_time(elapsed), fmt_time(left)), file=sys.stderr)
     except KeyboardInterrupt:
         pool.shutdown(wait=False, cancel_futures=True)
-        with _LOCK:
-            for p in list(_CHILDREN):
-                try:
-                    os.killpg(p.pid, signal.SIGTERM)
-                except OSError:
-                    pass
+        terminate_children()
         print("campaign: interrupted; run the same command again to resume", file=sys.stderr)
         return 130
     finally:
@@ -446,13 +452,7 @@ def wait_slurm(campaign, merge_job):
     last = None
     start = time.time()
     while True:
-        try:
-            out = subprocess.run(["squeue", "-h", "-j", merge_job, "-o", "%T"], timeout=60,
-                                 stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
-                                 universal_newlines=True)
-            queued = out.returncode == 0 and out.stdout.strip() != ""
-        except subprocess.TimeoutExpired:
-            queued = True
+        queued = slurm_job_queued(merge_job)
         counts = campaign.counts()
         text = ", ".join("%d %s" % (v, k) for k, v in counts.items())
         if text != last:

@@ -1168,6 +1168,32 @@ class BuildFlavour(unittest.TestCase):
                 self.assertTrue(got.startswith(want), (pgo, lto, got))
 
 
+
+class SlurmQueue(unittest.TestCase):
+    """Whether a SLURM job is still queued, from a stand-in squeue on the PATH."""
+
+    def check(self, script, want):
+        with tempfile.TemporaryDirectory() as tmp:
+            if script is not None:
+                path = os.path.join(tmp, "squeue")
+                with open(path, "w") as f:
+                    f.write("#!/bin/sh\n" + script)
+                os.chmod(path, 0o755)
+            old = os.environ["PATH"]
+            os.environ["PATH"] = tmp  # only the stand-in (or nothing) to find
+            try:
+                self.assertEqual(campaign.slurm_job_queued("42", timeout=5), want, script)
+            finally:
+                os.environ["PATH"] = old
+
+    def test_states(self):
+        self.check('[ "$3" = 42 ] && echo RUNNING\n', True)
+        self.check('[ "$3" = 42 ] && echo PENDING\necho PENDING\n', True)
+        self.check("exit 0\n", False)  # left the queue: nothing listed
+        self.check("echo RUNNING; exit 1\n", False)  # squeue's error: job unknown
+        self.check(None, True)  # no squeue here: trust what the caller has
+
+
 FAKE_PROGRAM = textwrap.dedent("""\
     #!/usr/bin/env python3
     # Stands in for highway-intent: writes one complete run; while the marker file exists,
