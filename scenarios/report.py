@@ -44,8 +44,11 @@ their durations, cut at its end, over its length).
 of the configurations that differ in NAME alone, cell by cell: the first value (in ascending
 order) against each other one, % successful and successful and unsuccessful coordinations per
 vehicle-hour with their intervals, and whether the two intervals overlap (|difference| <= the
-sum of the half-widths), with a count of the figures that do. A NAME that tells no
-configurations apart is refused.
+sum of the half-widths), with a count of the figures that do; then the same pairs run by run
+(paired by seed and RngRun): the mean difference of the ended and successful coordinations,
+the triggers and the share of checks separated, with its 95 % interval (t), and the relative
+differences of the counts pooled over every cell. A NAME that tells no configurations apart is
+refused.
 
 Plots, PNG and PDF, one figure per file, 3.5 in wide (a paper column), 95 % intervals as
 error bars:
@@ -397,6 +400,16 @@ def summarize(groups):
         bad_rate, bad_ci = pooled_ratio(bad, vh)
         pct, pct_ci = pooled_ratio(ok, total)
         offsets = g["offsets"]
+        per_run = {}
+        for r, n_ok, n_total in zip(runs, ok, total):
+            keys = r.keys()
+            checks = r["trigger_checks"] if "trigger_checks" in keys else None
+            separated = r["checks_separated"] if "checks_separated" in keys else None
+            per_run[(r["seed"], r["run"])] = {
+                "ended": n_total, "successful": n_ok,
+                "triggers": r["triggers"] if "triggers" in keys else None,
+                "separated": (separated / checks if checks and separated is not None
+                              else None)}
         row = {
             "scenario": first["scenario"], "density": first["density"],
             "predictor": first["predictor"], "variant": labels[cid], "config_id": g["config_id"],
@@ -418,6 +431,7 @@ def summarize(groups):
             **zone_figures(g.get("zones")),
             **shadow_figures(g.get("shadow")),
             "module_versions": " ".join(sorted({r["module_version"] for r in runs})),
+            "per_run": per_run,
         }
         pub = PUBLISHED.get((float(first["density"]), first["predictor"]))
         if first["scenario"] == "no-obstacle" and pub and not row["variant"]:
@@ -514,6 +528,7 @@ def compare(rows, name):
                  "other": ", ".join("%s=%s" % kv for kv in other),
                  "reference": ref["axes"][name], "value": r["axes"][name],
                  "runs": (ref["runs"], r["runs"])}
+            c["paired"] = paired_differences(ref, r)
             for key, _ in COMPARED:
                 a, b = ref[key], r[key]
                 a_ci, b_ci = ref[key + "_ci"], r[key + "_ci"]
@@ -526,6 +541,87 @@ def compare(rows, name):
                             PREDICTOR_ORDER.get(c["predictor"], 9), c["predictor"], c["other"],
                             numeric_key(c["value"])))
     return out
+
+
+# Figures of single runs compared between two configurations run by run (paired by seed and
+# RngRun): counts after the warm-up, and the share of trigger checks the separation rule skipped.
+PAIRED = [("ended", "ended coordinations", True),
+          ("successful", "successful", True),
+          ("triggers", "triggers (whole run)", True),
+          ("separated", "share of checks separated", False)]
+
+
+def mean_interval(values):
+    """(mean, half-width of its 95 % interval by Student's t, t statistic) of values; the last
+    two None with fewer than two values or no spread."""
+    n = len(values)
+    if n == 0:
+        return None, None, None
+    m = sum(values) / n
+    if n < 2:
+        return m, None, None
+    sd = math.sqrt(sum((v - m) ** 2 for v in values) / (n - 1))
+    if sd == 0.0:
+        return m, None, None
+    se = sd / math.sqrt(n)
+    return m, t975(n - 1) * se, m / se
+
+
+def paired_differences(ref, row):
+    """The runs of two configurations paired by (seed, RngRun), for each figure of PAIRED:
+    the differences row - ref, their mean with its 95 % interval and t, how many are
+    positive, and for counts the relative differences row / ref - 1 (pairs whose ref count
+    is 0 left out). A run without its pair, or without the figure, is left out."""
+    keys = sorted(set(ref["per_run"]) & set(row["per_run"]))
+    out = {"pairs": len(keys)}
+    for key, _, count in PAIRED:
+        both = [(ref["per_run"][k][key], row["per_run"][k][key]) for k in keys]
+        both = [(a, b) for a, b in both if a is not None and b is not None]
+        diffs = [b - a for a, b in both]
+        mean, ci, t = mean_interval(diffs)
+        out[key] = {"n": len(diffs), "mean": mean, "ci": ci, "t": t,
+                    "positive": sum(1 for d in diffs if d > 0),
+                    "relative": [b / a - 1.0 for a, b in both if a] if count else []}
+    return out
+
+
+def paired_markdown(pairs, name):
+    """The paired table of --compare: per cell, the mean difference of each PAIRED figure
+    (value minus reference) with its interval and the pairs where it is positive; then, per
+    pair of values, the relative differences of the counts pooled over every cell."""
+    head = ["scenario", "density", "predictor", "other", name, "pairs"]
+    head += [label for _, label, _ in PAIRED]
+    out = ["#### %s compared run by run" % name, "", "| " + " | ".join(head) + " |",
+           "|" + "---|" * len(head)]
+    pooled = {}
+    for c in pairs:
+        d = c["paired"]
+        cells = [c["scenario"], "%g" % c["density"], c["predictor"], c["other"] or "-",
+                 "%s - %s" % (c["value"], c["reference"]), "%d" % d["pairs"]]
+        for key, _, count in PAIRED:
+            f = d[key]
+            if f["mean"] is None:
+                cells.append("-")
+                continue
+            text = ("%+.1f" if count else "%+.4f") % f["mean"]
+            if f["ci"] is not None:
+                text += (" ± %.1f" if count else " ± %.4f") % f["ci"]
+            cells.append("%s (%d of %d +)" % (text, f["positive"], f["n"]))
+            pooled.setdefault((c["reference"], c["value"], key), []).extend(f["relative"])
+        out.append("| " + " | ".join(cells) + " |")
+    out += ["", "Value minus reference, run by run (paired by seed and RngRun): the mean "
+            "difference ± the half-width of its 95 % interval, and in how many pairs it is "
+            "positive. Counts are after the warm-up, triggers over the whole run."]
+    for (a, b, key), rel in sorted(pooled.items()):
+        mean, ci, t = mean_interval(rel)
+        if mean is None:
+            continue
+        label = next(lab for k, lab, _ in PAIRED if k == key)
+        out.append("- %s, %s against %s, pooled over %d pairs of every cell: %+.1f %%%s%s" % (
+            label, b, a, len(rel), 100.0 * mean,
+            "" if ci is None else " ± %.1f %%" % (100.0 * ci),
+            "" if t is None else " (t = %.2f)" % t))
+    return "\n".join(out) + "\n"
 
 
 def compare_markdown(pairs, name):
@@ -550,7 +646,7 @@ def compare_markdown(pairs, name):
     out += ["", "Each cell's configurations that differ in %s alone, the first value against each "
             "other (± the half-width of the 95 %% interval across runs); overlap: the two "
             "intervals overlap. %d of %d figures overlap." % (name, judged - apart, judged)]
-    return "\n".join(out) + "\n"
+    return "\n".join(out) + "\n\n" + paired_markdown(pairs, name)
 
 
 def fmt(value, ci=None, digits=1):

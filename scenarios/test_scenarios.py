@@ -8,6 +8,7 @@ Run by the root ./test.py; alone: python3 -m unittest discover -s scenarios -p '
 import csv
 import io
 import json
+import math
 import os
 import sqlite3
 import stat
@@ -637,6 +638,70 @@ class ReportVariants(unittest.TestCase):
             with self.assertRaises(report.outcomes.OutcomeError) as e:
                 report.compare(rows, "shadowing")
             self.assertIn("does not tell the configurations apart", str(e.exception))
+
+    def test_compare_run_by_run(self):
+        """--compare pairs the two configurations' runs by seed and RngRun: mean differences
+        with their t interval, the positive pairs, relative differences pooled over the
+        cells; a run without its pair, and a figure a run lacks, are left out."""
+        with tempfile.TemporaryDirectory() as tmp:
+            db = os.path.join(tmp, "o.db")
+            runs = []
+            # baseline, RngRun 1-3 on both radios and a fourth on the stack alone; ended
+            # coordinations (successes + 20 failures) highway - abstract: -1, +1, 0.
+            for radio, ok in (("highway", [40, 44, 42, 90]), ("abstract", [41, 43, 42])):
+                for k, n in enumerate(ok):
+                    runs.append(dict(scenario="no-obstacle", density=15.0, predictor="baseline",
+                                     run=k + 1, vh=10.0, status="complete", success=[0.0] * n,
+                                     negotiation=0, execution=20, run_id="b%s%d" % (radio, k),
+                                     config="B", options={"channel": "wave"}, radio=radio))
+            # intent: 10 fewer failures on the stack in every pair (no spread: no interval).
+            for radio, extra in (("highway", 5), ("abstract", 15)):
+                for k in range(3):
+                    runs.append(dict(scenario="no-obstacle", density=15.0, predictor="intent",
+                                     run=k + 1, vh=10.0, status="complete", success=[0.0] * 50,
+                                     negotiation=0, execution=extra + k,
+                                     run_id="i%s%d" % (radio, k), config="I",
+                                     options={"channel": "wave"}, radio=radio))
+            make_db(db, runs)
+            con = sqlite3.connect(db)
+            with con:
+                for c in ("triggers", "trigger_checks", "checks_separated"):
+                    con.execute("ALTER TABLE runs ADD COLUMN %s INTEGER" % c)
+                # baseline triggers 100 / 110 / 120 on the abstraction, 110 / 121 / 120 on the
+                # stack; 900 of 1000 checks separated, 910 on the stack's first run.
+                for run_id, trig, sep in (("babstract0", 100, 900), ("babstract1", 110, 900),
+                                          ("babstract2", 120, 900), ("bhighway0", 110, 910),
+                                          ("bhighway1", 121, 900), ("bhighway2", 120, 900)):
+                    con.execute("UPDATE runs SET triggers = ?, trigger_checks = 1000, "
+                                "checks_separated = ? WHERE run_id = ?", (trig, sep, run_id))
+            con.close()
+            rows, _, _ = report.report(db, tmp, plots=False)
+            base, intent = report.compare(rows, "radio")
+            self.assertEqual(base["runs"], (3, 4))
+            d = base["paired"]
+            self.assertEqual(d["pairs"], 3, "RngRun 4 has no pair")
+            self.assertEqual((d["ended"]["n"], d["ended"]["mean"], d["ended"]["positive"]),
+                             (3, 0.0, 1))
+            # sd 1 over three pairs: t(0.975, 2) / sqrt(3)
+            self.assertAlmostEqual(d["ended"]["ci"], 4.302653 / math.sqrt(3), places=5)
+            self.assertAlmostEqual(d["triggers"]["mean"], 7.0)
+            self.assertEqual(d["triggers"]["positive"], 2)
+            self.assertAlmostEqual(sum(d["triggers"]["relative"]), 0.2)
+            self.assertAlmostEqual(d["separated"]["mean"], 0.01 / 3)
+            self.assertEqual(d["separated"]["relative"], [], "a share has no relative difference")
+            e = intent["paired"]["ended"]
+            self.assertEqual((e["mean"], e["ci"], e["t"], e["positive"]), (-10.0, None, None, 0))
+            self.assertEqual(intent["paired"]["triggers"]["n"], 0, "no triggers recorded")
+            _, text, _ = report.report(db, tmp, plots=False, compare_names=["radio"])
+            self.assertIn("#### radio compared run by run", text)
+            self.assertIn("| highway - abstract | 3 | +0.0 ± 2.5 (1 of 3 +) |", text)
+            self.assertIn("| -10.0 (0 of 3 +) |", text)
+            rel = [60 / 61 - 1, 64 / 63 - 1, 0.0, 55 / 65 - 1, 56 / 66 - 1, 57 / 67 - 1]
+            mean = sum(rel) / 6
+            self.assertIn("ended coordinations, highway against abstract, pooled over 6 pairs "
+                          "of every cell: %+.1f %%" % (100 * mean), text)
+            self.assertIn("triggers (whole run), highway against abstract, pooled over 3 pairs",
+                          text)
 
     def test_radio_of_an_older_database(self):
         """Before schema 3 the radio is read from the recorded options."""
