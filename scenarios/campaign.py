@@ -10,6 +10,8 @@ merged into one database for scenarios/report.py.
   scenarios/campaign.py status DIR                         complete/running/failed/missing
   scenarios/campaign.py merge DIR                          DIR/outcomes.db from the runs
   scenarios/campaign.py list DIR                           every run and its command line
+  scenarios/campaign.py cost DIR [--compare NAME]          CPU time per configuration (and the
+                                                           ratio between NAME's values)
 
 The grid (default: the study's) is stored in DIR/campaign.json by the first `run`; later calls
 on DIR reuse it (a different grid needs another directory, or --new-grid):
@@ -584,6 +586,112 @@ def cmd_status(args):
     return 0 if counts.get("complete", 0) == total else 3
 
 
+COST_LINE = re.compile(r"^cost: wall ([0-9.]+) s, CPU ([0-9.]+) s; after the warm-up wall "
+                       r"([0-9.]+) s, CPU ([0-9.]+) s", re.M)
+
+
+def run_cost(campaign, name):
+    """What a complete run cost, from its stdout.log's cost line and its database: dict with
+    cpu (whole run), cpu_warmup, cpu_measured [s], warmup and duration [simulated s]; None if
+    the run is not complete or printed no cost line (--quiet prints it too)."""
+    d = campaign.run_dir(name)
+    st, row = outcomes.run_status(os.path.join(d, "outcomes.db"))
+    if st != "complete":
+        return None
+    try:
+        with open(os.path.join(d, "stdout.log"), errors="replace") as f:
+            m = COST_LINE.search(f.read())
+    except OSError:
+        return None
+    if not m:
+        return None
+    cpu, measured = float(m.group(2)), float(m.group(4))
+    return {"cpu": cpu, "cpu_warmup": cpu - measured, "cpu_measured": measured,
+            "warmup": float(row["warmup_s"]), "duration": float(row["duration_s"])}
+
+
+def cost_groups(campaign):
+    """The complete runs' costs by configuration: {options without RngRun (a tuple of
+    NAME=VALUE, as the runs give them): {RngRun: cost}}."""
+    groups = {}
+    for name, a in campaign.runs():
+        c = run_cost(campaign, name)
+        if c is None:
+            continue
+        opts = [x for x in a if not x.startswith("--db=")]
+        rng = [x for x in opts if x.startswith("--RngRun=")]
+        key = tuple(x for x in opts if not x.startswith("--RngRun="))
+        groups.setdefault(key, {})[rng[0].split("=", 1)[1] if rng else "-"] = c
+    return groups
+
+
+def median(values):
+    v = sorted(values)
+    n = len(v)
+    return None if n == 0 else (v[n // 2] if n % 2 else 0.5 * (v[n // 2 - 1] + v[n // 2]))
+
+
+def cmd_cost(args):
+    campaign = Campaign(args.dir).load()
+    groups = cost_groups(campaign)
+    if not groups:
+        raise CampaignError("no complete run with a cost line in %s" % campaign.dir)
+    varying = set()
+    keys = list(groups)
+    for k in keys:
+        for opt in k:
+            if any(opt not in other for other in keys):
+                varying.add(opt)
+
+    def label(k):
+        return " ".join(opt[2:] for opt in k if opt in varying) or "(every run)"
+
+    def rng(values, fmt):
+        return (fmt + " (" + fmt + "-" + fmt + ")") % (median(values), min(values), max(values))
+
+    print("CPU time of the complete runs, per configuration: median (range) over its runs;"
+          " CPU s per simulated s in the warm-up and after it")
+    print("%-56s %4s %24s %22s %22s" % ("configuration", "runs", "CPU s a run", "warm-up",
+                                        "after the warm-up"))
+    total = 0.0
+    for k in sorted(keys, key=label):
+        cs = list(groups[k].values())
+        total += sum(c["cpu"] for c in cs)
+        warm = [c["cpu_warmup"] / c["warmup"] for c in cs if c["warmup"] > 0]
+        meas = [c["cpu_measured"] / c["duration"] for c in cs if c["duration"] > 0]
+        print("%-56s %4d %24s %22s %22s" % (
+            label(k), len(cs), rng([c["cpu"] for c in cs], "%.0f"),
+            rng(warm, "%.3f") if warm else "-", rng(meas, "%.3f") if meas else "-"))
+    print("all: %d runs, %.2f CPU hours" % (sum(len(g) for g in groups.values()), total / 3600.0))
+    if args.compare:
+        prefix = "--" + args.compare + "="
+        cells = {}
+        for k, g in groups.items():
+            value = [opt[len(prefix):] for opt in k if opt.startswith(prefix)]
+            if not value:
+                continue
+            rest = tuple(opt for opt in k if not opt.startswith(prefix))
+            cells.setdefault(rest, {})[value[0]] = g
+        print("\nCPU after the warm-up, %s against %s, run by run (paired by RngRun): median "
+              "(range) of the ratio" % (args.compare, "the first value"))
+        compared = 0
+        for rest in sorted(cells, key=label):
+            values = sorted(cells[rest])
+            for v in values[1:]:
+                a, b = cells[rest][values[0]], cells[rest][v]
+                ratios = [b[r]["cpu_measured"] / a[r]["cpu_measured"] for r in sorted(a)
+                          if r in b and a[r]["cpu_measured"] > 0]
+                if ratios:
+                    compared += 1
+                    print("%-56s %s / %s: %s over %d pairs" % (
+                        label(rest) if label(rest) != "(every run)" else "-", v, values[0],
+                        rng(ratios, "%.2f"), len(ratios)))
+        if not compared:
+            raise CampaignError("--compare %s: no configurations differ in it alone with runs "
+                                "of the same RngRun" % args.compare)
+    return 0
+
+
 def cmd_merge(args):
     campaign = Campaign(args.dir).load()
     out = os.path.abspath(args.out or os.path.join(campaign.dir, "outcomes.db"))
@@ -662,6 +770,12 @@ def main(argv=None):
     li = sub.add_parser("list", help="every run and its command line")
     li.add_argument("dir")
 
+    co = sub.add_parser("cost", help="the CPU time of the complete runs, per configuration")
+    co.add_argument("dir")
+    co.add_argument("--compare", metavar="NAME",
+                    help="the ratio of the CPU after the warm-up between the values of option "
+                         "NAME, run by run (e.g. radio)")
+
     args = p.parse_args(argv)
     if args.command == "run":
         if args.jobs < 1:
@@ -671,7 +785,7 @@ def main(argv=None):
         if args.wait and not args.slurm:
             p.error("--wait goes with --slurm")
     commands = {"run": cmd_run, "task": cmd_task, "status": cmd_status, "merge": cmd_merge,
-                "list": cmd_list}
+                "list": cmd_list, "cost": cmd_cost}
     try:
         return commands[args.command](args)
     except (CampaignError, outcomes.OutcomeError) as e:

@@ -1376,6 +1376,69 @@ class LocalCampaign(unittest.TestCase):
                                  "another grid in the same directory is refused")
 
 
+    def test_cost(self):
+        """campaign.py cost: the CPU per configuration from the runs' cost lines and their
+        databases (warm-up and measured durations), and the ratio between an option's values
+        paired by RngRun; a run without a cost line is left out; an option that tells no
+        configurations apart is refused."""
+        fake = textwrap.dedent("""\
+            #!/usr/bin/env python3
+            # Stands in for highway-intent: one complete run; the stack costs 8 times the
+            # abstraction after the warm-up, RngRun r times 1; RngRun 3 prints no cost line.
+            import os, sqlite3, sys
+            sys.path.insert(0, {here!r})
+            import test_scenarios
+            opts = dict(a[2:].split("=", 1) for a in sys.argv[1:])
+            run = dict(run_id="r" + "-".join(sorted(opts.values())), config=opts["radio"],
+                       scenario=opts["scenario"], density=float(opts["density"]),
+                       predictor=opts["predictor"], run=int(opts["RngRun"]), vh=1.0,
+                       status="complete", success=[0.0], negotiation=0, execution=1,
+                       options={{"radio": opts["radio"]}}, radio=opts["radio"])
+            test_scenarios.make_db(opts["db"], [run])
+            con = sqlite3.connect(opts["db"])
+            with con:
+                con.execute("ALTER TABLE runs ADD COLUMN warmup_s REAL")
+                con.execute("ALTER TABLE runs ADD COLUMN duration_s REAL")
+                con.execute("UPDATE runs SET warmup_s = ?, duration_s = ?",
+                            (float(opts["warmup"]), float(opts["duration"])))
+            con.close()
+            k = 8.0 if opts["radio"] == "highway" else 1.0
+            measured = k * float(opts["duration"]) * int(opts["RngRun"])
+            warm = 0.5 * k * float(opts["warmup"])
+            if opts["RngRun"] != "3":
+                print("cost: wall 1.0 s, CPU %.2f s; after the warm-up wall 0.5 s, CPU %.2f s, "
+                      "real-time factor 2.00 (wall), 2.00 (CPU)" % (warm + measured, measured))
+        """)
+        with tempfile.TemporaryDirectory() as tmp:
+            program = os.path.join(tmp, "fake-highway-intent")
+            with open(program, "w") as f:
+                f.write(fake.format(here=HERE))
+            os.chmod(program, os.stat(program).st_mode | stat.S_IEXEC)
+            d = os.path.join(tmp, "c")
+            with redirect_stderr(io.StringIO()):
+                rc = campaign.main(["run", d, "--binary", program, "--scenarios", "no-obstacle",
+                                    "--densities", "15", "--predictors", "baseline", "--runs",
+                                    "1", "2", "3", "--set", "duration=100", "--set", "warmup=20",
+                                    "--axis", "radio=abstract,highway", "--jobs", "2"])
+            self.assertEqual(rc, 0)
+            out = io.StringIO()
+            with redirect_stdout(out):
+                self.assertEqual(campaign.main(["cost", d, "--compare", "radio"]), 0)
+            text = out.getvalue()
+            lines = {line.split()[0]: line for line in text.splitlines() if "radio=" in line}
+            # abstraction: 110 and 210 CPU s, warm-up 0.5 CPU s/s, then 1 and 2 (median 1.5)
+            self.assertRegex(lines["radio=abstract"],
+                             r" 2 +160 \(110-210\) +0\.500 \(0\.500-0\.500\) +"
+                             r"1\.500 \(1\.000-2\.000\)$")
+            self.assertRegex(lines["radio=highway"], r" 2 +1280 \(880-1680\) +4\.000 ")
+            self.assertIn("all: 4 runs, %.2f CPU hours" % ((110 + 210 + 880 + 1680) / 3600.0),
+                          text)
+            self.assertIn("highway / abstract: 8.00 (8.00-8.00) over 2 pairs", text)
+            err = io.StringIO()
+            with redirect_stdout(io.StringIO()), redirect_stderr(err):
+                self.assertEqual(campaign.main(["cost", d, "--compare", "warmup"]), 2)
+            self.assertIn("no configurations differ in it alone", err.getvalue())
+
 
 def load_speed_benchmark():
     import importlib.util
