@@ -11,6 +11,7 @@
 #include "ns3/run-parameters.h"
 #include "ns3/test.h"
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -18,6 +19,7 @@
 #include <set>
 #include <sqlite3.h>
 #include <sys/stat.h>
+#include <thread>
 #include <unistd.h>
 
 using namespace ns3;
@@ -603,6 +605,28 @@ class OutcomeDatabasePathTestCase : public TestCase
             db.BeginRun(MakeRun("r1", 1));
         }
         NS_TEST_EXPECT_MSG_EQ(OutcomeDatabase::CheckPath(ours), "", "an outcome database");
+
+        // Another run writing the database (a lock held for 300 ms): the check waits for it,
+        // as the writing connection does, instead of refusing the run as "database is
+        // locked" (which failed concurrent example runs sharing one database).
+        sqlite3* writer = nullptr;
+        NS_TEST_ASSERT_MSG_EQ(sqlite3_open(ours.c_str(), &writer), SQLITE_OK, "second connection");
+        NS_TEST_ASSERT_MSG_EQ(
+            sqlite3_exec(writer, "BEGIN EXCLUSIVE; DELETE FROM lanes", nullptr, nullptr, nullptr),
+            SQLITE_OK,
+            "an exclusive lock");
+        std::thread release([writer]() {
+            std::this_thread::sleep_for(std::chrono::milliseconds(300));
+            sqlite3_exec(writer, "ROLLBACK", nullptr, nullptr, nullptr);
+        });
+        const auto start = std::chrono::steady_clock::now();
+        const std::string locked = OutcomeDatabase::CheckPath(ours);
+        const double waited =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        release.join();
+        sqlite3_close(writer);
+        NS_TEST_EXPECT_MSG_EQ(locked, "", "a database another run is writing is accepted");
+        NS_TEST_EXPECT_MSG_GT(waited, 0.2, "after waiting for the lock");
     }
 };
 

@@ -202,6 +202,10 @@ const char* const g_tables[] = {"coordinations",
                                 "shadow_decisions",
                                 "runs"};
 
+/// How long a connection waits for another's lock before SQLITE_BUSY [ms]: runs sharing one
+/// database wait for each other's transactions (a run's last one writes all its rows).
+constexpr int BUSY_TIMEOUT_MS = 600000;
+
 /// \return the schema version of an open database, or -1 with \p error set
 int
 ReadVersion(sqlite3* db, std::string& error, bool& hasRuns, bool& hasOtherTables)
@@ -414,6 +418,9 @@ OutcomeDatabase::CheckPath(const std::string& path)
         sqlite3_close(db);
         return e;
     }
+    // Another run may be writing the database: wait for it as the writing connection does
+    // (without this the check read "database is locked" and refused the run).
+    sqlite3_busy_timeout(db, BUSY_TIMEOUT_MS);
     std::string error;
     bool hasRuns;
     bool hasOther;
@@ -437,7 +444,7 @@ OutcomeDatabase::OutcomeDatabase(const std::string& path)
         throw std::runtime_error(path + ": " + e);
     }
     // Several runs may share one database: wait for each other's transactions.
-    sqlite3_busy_timeout(m_db, 600000);
+    sqlite3_busy_timeout(m_db, BUSY_TIMEOUT_MS);
     try
     {
         Exec("BEGIN IMMEDIATE");
