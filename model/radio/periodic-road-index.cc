@@ -55,11 +55,7 @@ PeriodicRoadIndex::Place(uint32_t i, double x)
 }
 
 void
-PeriodicRoadIndex::CollectBuckets(std::size_t first,
-                                  std::size_t last,
-                                  double x,
-                                  double reach,
-                                  std::vector<uint32_t>& out) const
+PeriodicRoadIndex::CollectBuckets(std::size_t first, std::size_t last, double x, double reach) const
 {
     for (std::size_t k = first; k <= last; ++k)
     {
@@ -67,7 +63,7 @@ PeriodicRoadIndex::CollectBuckets(std::size_t first,
         {
             if (RingDistance(m_x[i], x, m_length) <= reach)
             {
-                out.push_back(i);
+                m_found[i >> 6] |= uint64_t{1} << (i & 63);
             }
         }
     }
@@ -89,6 +85,9 @@ PeriodicRoadIndex::Collect(double x, double reach, std::vector<uint32_t>& out) c
     // [x - reach, x + reach] on the ring: one interval of [0, L), or two where it crosses the
     // seam ([0, b] and [a, L)). The buckets are cut from 0 (the last one may be narrower), so
     // each interval is cut at the seam before it is mapped to buckets.
+    // The stations found are marked in a bit set and read out in ascending order: cheaper than
+    // sorting the buckets' lists (a transmission reaches ~200 of a few thousand stations).
+    m_found.assign((m_x.size() + 63) / 64, 0);
     const std::size_t last = m_buckets.size() - 1;
     const auto bucketOf = [this, last](double p) {
         return std::min(static_cast<std::size_t>(p / m_bucketWidth), last);
@@ -97,7 +96,7 @@ PeriodicRoadIndex::Collect(double x, double reach, std::vector<uint32_t>& out) c
     const double hi = x + reach;
     if (lo >= 0.0 && hi < m_length)
     {
-        CollectBuckets(bucketOf(lo), bucketOf(hi), x, reach, out);
+        CollectBuckets(bucketOf(lo), bucketOf(hi), x, reach);
     }
     else
     {
@@ -105,15 +104,21 @@ PeriodicRoadIndex::Collect(double x, double reach, std::vector<uint32_t>& out) c
         const std::size_t a = bucketOf(lo >= 0.0 ? lo : lo + m_length);
         if (a <= b)
         {
-            CollectBuckets(0, last, x, reach, out); // the two ends share a bucket
+            CollectBuckets(0, last, x, reach); // the two ends share a bucket
         }
         else
         {
-            CollectBuckets(0, b, x, reach, out);
-            CollectBuckets(a, last, x, reach, out);
+            CollectBuckets(0, b, x, reach);
+            CollectBuckets(a, last, x, reach);
         }
     }
-    std::sort(out.begin(), out.end());
+    for (std::size_t w = 0; w < m_found.size(); ++w)
+    {
+        for (uint64_t bits = m_found[w]; bits != 0; bits &= bits - 1)
+        {
+            out.push_back(static_cast<uint32_t>(64 * w + __builtin_ctzll(bits)));
+        }
+    }
 }
 
 } // namespace ns3

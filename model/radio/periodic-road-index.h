@@ -94,23 +94,20 @@ class PeriodicRoadIndex
 
   private:
     /**
-     * \brief Appends the stations of buckets first to last (inclusive) within reach of x.
+     * \brief Marks in m_found the stations of buckets first to last (inclusive) within reach
+     * of x.
      * \param first the first bucket
      * \param last the last bucket
      * \param x a coordinate in [0, L) [m]
      * \param reach the reach [m]
-     * \param out appended to
      */
-    void CollectBuckets(std::size_t first,
-                        std::size_t last,
-                        double x,
-                        double reach,
-                        std::vector<uint32_t>& out) const;
+    void CollectBuckets(std::size_t first, std::size_t last, double x, double reach) const;
 
     double m_length = 0.0;                        //!< L [m]
     double m_bucketWidth = 0.0;                   //!< bucket width [m]
     std::vector<double> m_x;                      //!< wrapped x by station [m]
     std::vector<std::vector<uint32_t>> m_buckets; //!< stations by bucket along x
+    mutable std::vector<uint64_t> m_found;        //!< scratch of Collect: a bit per station
 };
 
 } // namespace ns3
