@@ -186,7 +186,9 @@ def load_groups(con):
         key = (r["config_id"],) + tuple(sorted(radio_of(r).items(), key=lambda kv: kv[0]))
         g = groups.setdefault(key, {"runs": [], "offsets": [], "config_id": r["config_id"]})
         g["runs"].append(r)
+    channel = load_run_channel(con)
     for g in groups.values():
+        g["channel"] = channel
         ids = [r["run_id"] for r in g["runs"]]
         q = ("SELECT intended_lc_time_s - actual_lc_time_s FROM coordinations WHERE outcome = "
              "'success' AND actual_lc_time_s IS NOT NULL AND run_id IN (%s)"
@@ -195,6 +197,29 @@ def load_groups(con):
         g["zones"] = load_zone_times(con, g["runs"]) if zones else None
         g["shadow"] = load_shadow(con, g["runs"]) if shadows else None
     return groups
+
+
+# The distance band of the paired delivery ratio [m]: where the two radios' delivery ratios
+# are neither ~1 nor ~0 (two-ray: the decoding range is ~630 m).
+PDR_BAND = (300.0, 600.0)
+
+
+def load_run_channel(con):
+    """Per run: {run_id: (delivery ratio in PDR_BAND pooled over its bins, mean channel busy
+    ratio)}, either None where the run has no such rows; {} without the table."""
+    if not outcomes.columns(con, "channel_metrics"):
+        return {}
+    out = {}
+    for run_id, received, potential in con.execute(
+            "SELECT p.run_id, sum(q.count), sum(p.count) FROM channel_metrics p JOIN "
+            "channel_metrics q ON q.run_id = p.run_id AND q.lower = p.lower AND "
+            "q.metric = 'pdr' WHERE p.metric = 'potential' AND p.lower >= ? AND p.upper <= ? "
+            "GROUP BY p.run_id", PDR_BAND):
+        out[run_id] = (received / potential if potential else None, None)
+    for run_id, cbr in con.execute(
+            "SELECT run_id, value FROM channel_metrics WHERE metric = 'cbr_mean'"):
+        out[run_id] = (out.get(run_id, (None, None))[0], cbr)
+    return out
 
 
 def load_shadow(con, runs):
@@ -405,11 +430,13 @@ def summarize(groups):
             keys = r.keys()
             checks = r["trigger_checks"] if "trigger_checks" in keys else None
             separated = r["checks_separated"] if "checks_separated" in keys else None
+            pdr, cbr = g.get("channel", {}).get(r["run_id"], (None, None))
             per_run[(r["seed"], r["run"])] = {
                 "ended": n_total, "successful": n_ok,
                 "triggers": r["triggers"] if "triggers" in keys else None,
                 "separated": (separated / checks if checks and separated is not None
-                              else None)}
+                              else None),
+                "busy": cbr, "pdr_band": pdr}
         row = {
             "scenario": first["scenario"], "density": first["density"],
             "predictor": first["predictor"], "variant": labels[cid], "config_id": g["config_id"],
@@ -548,7 +575,9 @@ def compare(rows, name):
 PAIRED = [("ended", "ended coordinations", True),
           ("successful", "successful", True),
           ("triggers", "triggers (whole run)", True),
-          ("separated", "share of checks separated", False)]
+          ("separated", "share of checks separated", False),
+          ("busy", "channel busy ratio", False),
+          ("pdr_band", "delivery ratio %g-%g m" % PDR_BAND, False)]
 
 
 def mean_interval(values):
@@ -573,7 +602,7 @@ def paired_differences(ref, row):
     positive, and for counts the relative differences row / ref - 1 (pairs whose ref count
     is 0 left out). A run without its pair, or without the figure, is left out."""
     keys = sorted(set(ref["per_run"]) & set(row["per_run"]))
-    out = {"pairs": len(keys)}
+    out = {"pairs": len(keys), "pdr_at_load": pdr_at_equal_load(ref, row)}
     for key, _, count in PAIRED:
         both = [(ref["per_run"][k][key], row["per_run"][k][key]) for k in keys]
         both = [(a, b) for a, b in both if a is not None and b is not None]
@@ -585,12 +614,35 @@ def paired_differences(ref, row):
     return out
 
 
+def pdr_at_equal_load(ref, row):
+    """The delivery ratio in PDR_BAND of row's runs against ref's at an equal channel busy
+    ratio: least squares over every run of both with the busy ratio as covariate,
+    pdr = b0 + d [run of row] + b1 busy; (d, half-width of its 95 % interval, runs), or None
+    with fewer than four runs with both figures (or no spread in the busy ratio)."""
+    points = [(0.0, f["busy"], f["pdr_band"]) for f in ref["per_run"].values()]
+    points += [(1.0, f["busy"], f["pdr_band"]) for f in row["per_run"].values()]
+    points = [p for p in points if p[1] is not None and p[2] is not None]
+    if len(points) < 4 or len({p[0] for p in points}) < 2:
+        return None
+    x = np.array([[1.0, which, busy] for which, busy, _ in points])
+    y = np.array([pdr for _, _, pdr in points])
+    try:
+        xtx = np.linalg.inv(x.T @ x)
+    except np.linalg.LinAlgError:
+        return None
+    beta = xtx @ x.T @ y
+    dof = len(points) - 3
+    s2 = float(np.sum((y - x @ beta) ** 2)) / dof
+    return float(beta[1]), t975(dof) * math.sqrt(s2 * xtx[1, 1]), len(points)
+
+
 def paired_markdown(pairs, name):
     """The paired table of --compare: per cell, the mean difference of each PAIRED figure
     (value minus reference) with its interval and the pairs where it is positive; then, per
     pair of values, the relative differences of the counts pooled over every cell."""
     head = ["scenario", "density", "predictor", "other", name, "pairs"]
     head += [label for _, label, _ in PAIRED]
+    head.append("delivery ratio %g-%g m at equal busy ratio" % PDR_BAND)
     out = ["#### %s compared run by run" % name, "", "| " + " | ".join(head) + " |",
            "|" + "---|" * len(head)]
     pooled = {}
@@ -608,10 +660,16 @@ def paired_markdown(pairs, name):
                 text += (" ± %.1f" if count else " ± %.4f") % f["ci"]
             cells.append("%s (%d of %d +)" % (text, f["positive"], f["n"]))
             pooled.setdefault((c["reference"], c["value"], key), []).extend(f["relative"])
+        adjusted = d["pdr_at_load"]
+        cells.append("-" if adjusted is None else "%+.4f ± %.4f (%d runs)" % adjusted)
         out.append("| " + " | ".join(cells) + " |")
     out += ["", "Value minus reference, run by run (paired by seed and RngRun): the mean "
             "difference ± the half-width of its 95 % interval, and in how many pairs it is "
-            "positive. Counts are after the warm-up, triggers over the whole run."]
+            "positive. Counts are after the warm-up, triggers over the whole run; the busy "
+            "ratio is the mean over the vehicles, the delivery ratio pooled over the band's "
+            "bins. At equal busy ratio: the difference of the delivery ratio by least squares "
+            "over every run of both with the busy ratio as covariate (the delivery ratio "
+            "falls with the load, and runs of one seed need not load the channel alike)."]
     for (a, b, key), rel in sorted(pooled.items()):
         mean, ci, t = mean_interval(rel)
         if mean is None:

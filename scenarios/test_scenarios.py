@@ -674,10 +674,38 @@ class ReportVariants(unittest.TestCase):
                                           ("bhighway1", 121, 900), ("bhighway2", 120, 900)):
                     con.execute("UPDATE runs SET triggers = ?, trigger_checks = 1000, "
                                 "checks_separated = ? WHERE run_id = ?", (trig, sep, run_id))
+                # Channel metrics of the baseline's runs: busy ratio b, delivery ratio
+                # 0.7 - 5 b + 0.01 on the stack in the two bins of 300-600 m (1000 potential
+                # receptions each), 1.0 in the bin at 0 m (outside the band).
+                con.execute("CREATE TABLE channel_metrics (run_id TEXT, radio TEXT, metric TEXT, "
+                            "lower REAL, upper REAL, count INTEGER, value REAL)")
+                for run_id, busy in (("babstract0", 0.05), ("babstract1", 0.06),
+                                     ("babstract2", 0.07), ("bhighway0", 0.04),
+                                     ("bhighway1", 0.05), ("bhighway2", 0.06),
+                                     ("bhighway3", 0.08)):
+                    radio = run_id[1:-1]
+                    pdr = 0.7 - 5.0 * busy + (0.01 if radio == "highway" else 0.0)
+                    con.execute("INSERT INTO channel_metrics VALUES (?, ?, 'cbr_mean', NULL, "
+                                "NULL, 1, ?)", (run_id, radio, busy))
+                    for lower, ratio in ((0.0, 1.0), (300.0, pdr), (500.0, pdr)):
+                        con.execute("INSERT INTO channel_metrics VALUES (?, ?, 'potential', ?, "
+                                    "?, 1000, NULL)", (run_id, radio, lower, lower + 25.0))
+                        con.execute("INSERT INTO channel_metrics VALUES (?, ?, 'pdr', ?, ?, ?, "
+                                    "?)", (run_id, radio, lower, lower + 25.0,
+                                           round(1000 * ratio), ratio))
             con.close()
             rows, _, _ = report.report(db, tmp, plots=False)
             base, intent = report.compare(rows, "radio")
             self.assertEqual(base["runs"], (3, 4))
+            # busy -0.01 in each pair, so the raw delivery ratio is +0.06; at equal busy ratio
+            # the stack's +0.01 remains (an exact fit: no interval)
+            self.assertAlmostEqual(base["paired"]["busy"]["mean"], -0.01)
+            self.assertAlmostEqual(base["paired"]["pdr_band"]["mean"], 0.06, places=6)
+            d, ci, n = base["paired"]["pdr_at_load"]
+            self.assertAlmostEqual(d, 0.01, places=6)
+            self.assertAlmostEqual(ci, 0.0, places=6)
+            self.assertEqual(n, 7, "every run of both, the unpaired one too")
+            self.assertIsNone(intent["paired"]["pdr_at_load"], "no channel metrics")
             d = base["paired"]
             self.assertEqual(d["pairs"], 3, "RngRun 4 has no pair")
             self.assertEqual((d["ended"]["n"], d["ended"]["mean"], d["ended"]["positive"]),
@@ -695,6 +723,7 @@ class ReportVariants(unittest.TestCase):
             _, text, _ = report.report(db, tmp, plots=False, compare_names=["radio"])
             self.assertIn("#### radio compared run by run", text)
             self.assertIn("| highway - abstract | 3 | +0.0 ± 2.5 (1 of 3 +) |", text)
+            self.assertIn("| +0.0600 (3 of 3 +) | +0.0100 ± 0.0000 (7 runs) |", text)
             self.assertIn("| -10.0 (0 of 3 +) |", text)
             rel = [60 / 61 - 1, 64 / 63 - 1, 0.0, 55 / 65 - 1, 56 / 66 - 1, 57 / 67 - 1]
             mean = sum(rel) / 6
