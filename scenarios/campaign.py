@@ -586,8 +586,11 @@ def cmd_status(args):
     return 0 if counts.get("complete", 0) == total else 3
 
 
+# highway-intent's cost line: wall and CPU [s] of the run, of the part after the warm-up, and
+# the real-time factors of that part (wall, CPU).
 COST_LINE = re.compile(r"^cost: wall ([0-9.]+) s, CPU ([0-9.]+) s; after the warm-up wall "
-                       r"([0-9.]+) s, CPU ([0-9.]+) s", re.M)
+                       r"([0-9.]+) s, CPU ([0-9.]+) s, real-time factor ([0-9.]+) \(wall\), "
+                       r"([0-9.]+) \(CPU\)", re.M)
 
 
 def run_cost(campaign, name):

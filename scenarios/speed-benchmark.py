@@ -14,6 +14,11 @@ Every figure comes from highway-intent's own "cost:" line: the CPU and wall time
 after the warm-up, and the real-time factor (simulated seconds per second; at least 1 means as
 fast as real time). Runs are one at a time (--jobs 2 runs two side by side) and write no
 database. The optimized build is used (built first unless --no-build).
+
+Short runs are cheap but need not be typical: at 25 veh/km/lane the ns-3 stack's cost per
+simulated second grows over a run's first minutes (2.3 CPU s in 5 s after a 5 s warm-up, 5.4
+after 120 s, 2026-12-24), the abstraction's by about a tenth. For the study's scale use
+--warmup 120, or the costs a campaign's runs report (scenarios/campaign.py cost DIR).
 """
 
 import argparse
@@ -29,9 +34,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "scenarios"))
 import campaign  # noqa: E402  (find_binary, build)
 
-COST = re.compile(r"^cost: wall ([0-9.]+) s, CPU ([0-9.]+) s; after the warm-up wall ([0-9.]+) s, "
-                  r"CPU ([0-9.]+) s, real-time factor ([0-9.]+) \(wall\), ([0-9.]+) \(CPU\)",
-                  re.M)
+COST = campaign.COST_LINE
 VEHICLES = re.compile(r"^vehicles: ([0-9]+)", re.M)
 DURATION = re.compile(r"^vehicles: .*, measured ([0-9.e+]+) s", re.M)
 
