@@ -791,6 +791,7 @@ AbstractWifiChannel::Transmit(uint32_t station,
 
     m_index.Collect(tx->x, reach, m_candidates);
     tx->rx.reserve(m_candidates.size());
+    const double length = m_index.GetLength();
     for (uint32_t c : m_candidates)
     {
         if (c == station)
@@ -800,7 +801,6 @@ AbstractWifiChannel::Transmit(uint32_t station,
         Station& st = m_stations[c];
         const Vector pos = st.mobility->GetPosition();
         double dx = std::abs(pos.x - tx->position.x);
-        const double length = m_index.GetLength();
         dx = std::min(std::fmod(dx, length), length - std::fmod(dx, length));
         const double dy = pos.y - tx->position.y;
         const double dz = pos.z - tx->position.z;

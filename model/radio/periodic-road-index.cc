@@ -50,8 +50,13 @@ PeriodicRoadIndex::Place(uint32_t i, double x)
 {
     const double w = Wrap(x);
     m_x[i] = w;
-    m_buckets[std::min(static_cast<std::size_t>(w / m_bucketWidth), m_buckets.size() - 1)]
-        .push_back(i);
+    m_buckets[BucketOf(w)].push_back(i);
+}
+
+std::size_t
+PeriodicRoadIndex::BucketOf(double x) const
+{
+    return std::min(static_cast<std::size_t>(x / m_bucketWidth), m_buckets.size() - 1);
 }
 
 void
@@ -89,19 +94,16 @@ PeriodicRoadIndex::Collect(double x, double reach, std::vector<uint32_t>& out) c
     // sorting the buckets' lists (a transmission reaches ~200 of a few thousand stations).
     m_found.assign((m_x.size() + 63) / 64, 0);
     const std::size_t last = m_buckets.size() - 1;
-    const auto bucketOf = [this, last](double p) {
-        return std::min(static_cast<std::size_t>(p / m_bucketWidth), last);
-    };
     const double lo = x - reach;
     const double hi = x + reach;
     if (lo >= 0.0 && hi < m_length)
     {
-        CollectBuckets(bucketOf(lo), bucketOf(hi), x, reach);
+        CollectBuckets(BucketOf(lo), BucketOf(hi), x, reach);
     }
     else
     {
-        const std::size_t b = bucketOf(hi < m_length ? hi : hi - m_length);
-        const std::size_t a = bucketOf(lo >= 0.0 ? lo : lo + m_length);
+        const std::size_t b = BucketOf(hi < m_length ? hi : hi - m_length);
+        const std::size_t a = BucketOf(lo >= 0.0 ? lo : lo + m_length);
         if (a <= b)
         {
             CollectBuckets(0, last, x, reach); // the two ends share a bucket

@@ -94,6 +94,12 @@ class PeriodicRoadIndex
 
   private:
     /**
+     * \param x a coordinate in [0, L) [m]
+     * \return its bucket (the last one also takes what rounding puts beyond it)
+     */
+    std::size_t BucketOf(double x) const;
+
+    /**
      * \brief Marks in m_found the stations of buckets first to last (inclusive) within reach
      * of x.
      * \param first the first bucket
