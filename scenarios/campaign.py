@@ -45,6 +45,7 @@ import re
 import shlex
 import signal
 import socket
+import statistics
 import subprocess
 import sys
 import threading
@@ -628,12 +629,6 @@ def cost_groups(campaign):
     return groups
 
 
-def median(values):
-    v = sorted(values)
-    n = len(v)
-    return None if n == 0 else (v[n // 2] if n % 2 else 0.5 * (v[n // 2 - 1] + v[n // 2]))
-
-
 def cmd_cost(args):
     campaign = Campaign(args.dir).load()
     groups = cost_groups(campaign)
@@ -650,7 +645,8 @@ def cmd_cost(args):
         return " ".join(opt[2:] for opt in k if opt in varying) or "(every run)"
 
     def rng(values, fmt):
-        return (fmt + " (" + fmt + "-" + fmt + ")") % (median(values), min(values), max(values))
+        return (fmt + " (" + fmt + "-" + fmt + ")") % (statistics.median(values), min(values),
+                                                        max(values))
 
     print("CPU time of the complete runs, per configuration: median (range) over its runs;"
           " CPU s per simulated s in the warm-up and after it")
@@ -686,8 +682,9 @@ def cmd_cost(args):
                           if r in b and a[r]["cpu_measured"] > 0]
                 if ratios:
                     compared += 1
+                    cell = label(rest)
                     print("%-56s %s / %s: %s over %d pairs" % (
-                        label(rest) if label(rest) != "(every run)" else "-", v, values[0],
+                        "-" if cell == "(every run)" else cell, v, values[0],
                         rng(ratios, "%.2f"), len(ratios)))
         if not compared:
             raise CampaignError("--compare %s: no configurations differ in it alone with runs "

@@ -188,8 +188,8 @@ def load_groups(con):
         g["runs"].append(r)
     channel = load_run_channel(con)
     for g in groups.values():
-        g["channel"] = channel
         ids = [r["run_id"] for r in g["runs"]]
+        g["channel"] = {i: channel[i] for i in ids if i in channel}
         q = ("SELECT intended_lc_time_s - actual_lc_time_s FROM coordinations WHERE outcome = "
              "'success' AND actual_lc_time_s IS NOT NULL AND run_id IN (%s)"
              % ",".join("?" * len(ids)))
