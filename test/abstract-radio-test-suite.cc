@@ -373,6 +373,66 @@ class DeferTestCase : public TestCase
 
 /**
  * \ingroup intent-sharing-tests
+ * \brief A signal too weak to matter alone, from beyond the abstraction's eager range, tips the
+ * medium busy where a signal just below the CCA threshold is on the air (ns-3 sums every
+ * signal above RxSensitivity when a new one arrives), on both radios.
+ *
+ * Node 0 hears node 1 (774 m: -85.5 dBm, below the CCA threshold of -85.0 dBm) and node 2
+ * (1191 m the other way: -93.0 dBm, beyond EagerMargin's 6 dB and the eager range of 1062 m),
+ * together -84.8 dBm. Node 1 sends at 1 s, node 2 50 us later, node 0 has a frame 100 us after
+ * node 1's: it must wait for node 1's frame to end. Without node 2 it sends at once.
+ */
+class SummedSignalsTestCase : public TestCase
+{
+  public:
+    SummedSignalsTestCase()
+        : TestCase("a weak signal tips a nearly busy medium")
+    {
+    }
+
+  private:
+    void DoRun() override
+    {
+        const DcfBackoff::Timing t = Timing80211p();
+        const Time difs = t.sifs + t.aifsn * t.slot;
+        const Time t1 = Seconds(1);
+        for (const std::string kind : {"highway", "abstract"})
+        {
+            for (const bool weak : {true, false})
+            {
+                Scene s;
+                s.kind = kind;
+                s.x = {0.0, 774.0, 5000.0 - 1191.0};
+                s.sends = {{t1, 1}, {t1 + MicroSeconds(100), 0}};
+                if (weak)
+                {
+                    s.sends.emplace_back(t1 + MicroSeconds(50), 2);
+                }
+                s.Run();
+                NS_TEST_ASSERT_MSG_EQ(s.txStart[0].size(), 1u, kind << ": node 0 sent once");
+                NS_TEST_ASSERT_MSG_EQ(s.txStart[1].size(), 1u, kind << ": node 1 sent once");
+                const Time end1 = s.txStart[1][0] + s.duration;
+                const Time start0 = s.txStart[0][0];
+                if (weak)
+                {
+                    NS_TEST_EXPECT_MSG_EQ((start0 >= end1 + difs),
+                                          true,
+                                          kind << ": node 0 started at " << start0
+                                               << ", node 1's frame ended at " << end1);
+                }
+                else
+                {
+                    NS_TEST_EXPECT_MSG_EQ(start0,
+                                          t1 + MicroSeconds(100) + difs,
+                                          kind << ": node 1 alone leaves the medium idle");
+                }
+            }
+        }
+    }
+};
+
+/**
+ * \ingroup intent-sharing-tests
  * \brief The reference stack yields ns-3.37's 802.11p numbers.
  */
 class ParametersTestCase : public TestCase
@@ -744,6 +804,7 @@ class AbstractRadioTestSuite : public TestSuite
                                       {}),
                     TestCase::QUICK);
         AddTestCase(new DeferTestCase, TestCase::QUICK);
+        AddTestCase(new SummedSignalsTestCase, TestCase::QUICK);
         AddTestCase(new DataRateTestCase, TestCase::QUICK);
         AddTestCase(new ExactConversionsTestCase, TestCase::QUICK);
         AddTestCase(new TwoRayWattsTestCase, TestCase::QUICK);

@@ -43,8 +43,9 @@ AbstractWifiChannel::GetTypeId()
             .AddAttribute("EagerMargin",
                           "Signals weaker than this much below the lower of the preamble "
                           "detection threshold and the CCA threshold are evaluated only when "
-                          "they overlap a frame or a detection (they can neither be detected "
-                          "nor, with fewer than five overlapping, hold the medium busy) [dB]",
+                          "they overlap a frame or a detection, or signals already on the air "
+                          "that they may tip over the CCA threshold (alone they can neither be "
+                          "detected nor, fewer than four overlapping, hold the medium busy) [dB]",
                           DoubleValue(6.0),
                           MakeDoubleAccessor(&AbstractWifiChannel::m_eagerMarginDb),
                           MakeDoubleChecker<double>(0.0))
@@ -112,6 +113,7 @@ AbstractWifiChannel::AbstractWifiChannel()
       m_useTwoRayWatts(false),
       m_sensitivityW(0.0),
       m_sensitivityRange(-1.0),
+      m_eagerW(0.0),
       m_busyHorizon(MilliSeconds(20)),
       m_transmissions(0),
       m_evaluations(0),
@@ -729,6 +731,7 @@ AbstractWifiChannel::Transmit(uint32_t station,
         // Stations a signal can matter to without another one: detectable or CCA busy alone,
         // less a margin for sums of weak signals (and for fading, when the loss has a random part).
         const double eager = WToDbm(std::min(m_p.pdMinRssiW, m_p.ccaThresholdW)) - m_eagerMarginDb;
+        m_eagerW = DbmToW(eager);
         const double fading = m_loss->GetFading() ? m_fadingMargin : 0.0;
         m_eagerRange =
             m_loss->GetRange(m_p.txPowerDbm, eager - m_p.rxGainDb - fading, m_maxZ, m_maxZ);
@@ -790,6 +793,10 @@ AbstractWifiChannel::Transmit(uint32_t station,
     }
 
     m_index.Collect(tx->x, reach, m_candidates);
+    if (tx->overlapped)
+    {
+        AddTippable(*tx);
+    }
     tx->rx.reserve(m_candidates.size());
     const double length = m_index.GetLength();
     for (uint32_t c : m_candidates)
@@ -889,6 +896,61 @@ AbstractWifiChannel::Transmit(uint32_t station,
     }
     m_changed.clear();
     Simulator::Schedule(duration, &AbstractWifiChannel::EndTransmission, this, tx);
+}
+
+void
+AbstractWifiChannel::AddTippable(const Transmission& tx)
+{
+    const std::size_t n = m_stations.size();
+    if (m_mark.size() < n)
+    {
+        m_mark.resize(n, 0);
+        m_tipW.resize(n, 0.0);
+        m_tipEntries.resize(n, 0);
+    }
+    // The stations within reach (and the sender) are evaluated anyway.
+    const uint64_t stamp = tx.serial + 1;
+    for (uint32_t c : m_candidates)
+    {
+        m_mark[c] = stamp;
+    }
+    m_mark[tx.sender] = stamp;
+    // What the overlapping transmissions with an entry put at each other station.
+    m_tipped.clear();
+    for (const auto& other : tx.overlaps)
+    {
+        for (const Reception& r : other->rx)
+        {
+            if (r.fate == FATE_BELOW || m_mark[r.station] == stamp)
+            {
+                continue;
+            }
+            if (m_tipEntries[r.station] == 0)
+            {
+                m_tipped.push_back(r.station);
+            }
+            m_tipW[r.station] += r.powerW;
+            ++m_tipEntries[r.station];
+        }
+    }
+    // At most the eager threshold from each signal without an entry, the new one included.
+    const std::size_t within = m_candidates.size();
+    const auto overlaps = static_cast<uint32_t>(tx.overlaps.size());
+    for (uint32_t s : m_tipped)
+    {
+        const double bound = m_tipW[s] + (overlaps - m_tipEntries[s] + 1) * m_eagerW;
+        if (bound >= m_p.ccaThresholdW && !OutOfReach(tx, s))
+        {
+            m_candidates.push_back(s);
+        }
+        m_tipW[s] = 0.0;
+        m_tipEntries[s] = 0;
+    }
+    if (m_candidates.size() > within)
+    {
+        std::sort(m_candidates.begin() + within, m_candidates.end());
+        std::inplace_merge(m_candidates.begin(), m_candidates.begin() + within, m_candidates.end());
+    }
 }
 
 void

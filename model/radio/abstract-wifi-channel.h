@@ -64,11 +64,15 @@ class UniformRandomVariable;
  *    CCA sensitivity), from the end of the detection window on (ns-3 raises CCA busy when the
  *    window closes), and while the station transmits.
  *
- * Signals weaker than EagerThreshold are evaluated only when they matter: as interference for a
- * frame or a detection they overlap at a station, or for the outcome record; a weaker signal
- * alone can neither be detected nor hold the medium busy, and two or more of them reach the CCA
- * threshold only if each is at most EagerThreshold below it (default 6 dB: up to four overlapping
- * weak signals are summed exactly).
+ * Signals weaker than the eager threshold (EagerMargin below the lower of the preamble
+ * detection and CCA thresholds) are evaluated only when they matter: as interference for a frame
+ * or a detection they overlap at a station, for the outcome record, and for the medium where the
+ * signals already on the air there, with those still to be evaluated counted at the eager
+ * threshold, may reach the CCA threshold with it (ns-3 sums the energy of every signal above
+ * RxSensitivity whenever one arrives, so a weak signal can tip a signal just below the CCA
+ * threshold: AddTippable). A weak signal alone can neither be detected nor hold the medium busy;
+ * what the abstraction leaves out is a medium held busy by weak signals alone, which takes at
+ * least four of them overlapping (default 6 dB: each below a quarter of the CCA threshold).
  *
  * Every frame's fate at every station within OutcomeRange is reported through the Outcome trace
  * (received, below sensitivity, receiver busy, propagation, collision: see Outcome), every
@@ -353,6 +357,15 @@ class AbstractWifiChannel : public Channel
     void FinishLock(Station& st);
 
     /**
+     * \brief Adds to m_candidates (kept ascending) the stations beyond a new transmission's
+     * reach where its signal, though weaker than the eager threshold, may tip the medium busy:
+     * those where the overlapping transmissions' signals with an entry there, plus the eager
+     * threshold for each overlapping one without and for the new one, reach the CCA threshold.
+     * \param tx the new transmission (m_candidates: the stations within its reach)
+     */
+    void AddTippable(const Transmission& tx);
+
+    /**
      * \brief The station starts to transmit: its detections and reception are lost.
      * \param st the station
      * \param now the time
@@ -493,6 +506,10 @@ class AbstractWifiChannel : public Channel
     uint64_t m_serial;                           //!< next transmission serial
     PeriodicRoadIndex m_index;                   //!< stations by x at refresh
     std::vector<uint32_t> m_candidates;          //!< scratch
+    std::vector<uint64_t> m_mark;                //!< scratch of AddTippable: serial + 1 per station
+    std::vector<double> m_tipW;                  //!< scratch of AddTippable: power per station [W]
+    std::vector<uint32_t> m_tipEntries;          //!< scratch of AddTippable: entries per station
+    std::vector<uint32_t> m_tipped;              //!< scratch of AddTippable: stations touched
     std::vector<Piece> m_pieces;                 //!< scratch
     mutable std::vector<Time> m_cuts;            //!< scratch of SuccessRate
     mutable std::array<uint64_t, 2> m_rates{};   //!< payload and L-SIG data rates [b/s]
@@ -518,6 +535,7 @@ class AbstractWifiChannel : public Channel
     TwoRayWatts m_twoRay;            //!< its parameters
     double m_sensitivityW;           //!< RxSensitivity [W]
     double m_sensitivityRange;       //!< cached reach above sensitivity [m]
+    double m_eagerW;                 //!< the eager threshold [W]
     Time m_maxDelay;                 //!< delay across the sensitivity range
     Time m_busyHorizon;              //!< busy periods kept this long
     uint64_t m_transmissions;        //!< counter
