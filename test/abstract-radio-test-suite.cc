@@ -5,6 +5,7 @@
 
 #include "ns3/abstract-wifi-channel.h"
 #include "ns3/abstract-wifi-net-device.h"
+#include "ns3/config.h"
 #include "ns3/constant-position-mobility-model.h"
 #include "ns3/dcf-backoff.h"
 #include "ns3/double.h"
@@ -678,6 +679,73 @@ class ExactConversionsTestCase : public TestCase
 
 /**
  * \ingroup intent-sharing-tests
+ * \brief Evaluating weak signals only where they may matter changes nothing: on bursty random
+ * traffic (the messages of a traffic step leave within 10 ms) the abstraction gives the same
+ * receptions and transmission starts with EagerMargin 6 dB as with every signal above
+ * RxSensitivity evaluated at once (40 dB).
+ */
+class LazyExactTestCase : public TestCase
+{
+  public:
+    LazyExactTestCase()
+        : TestCase("weak signals evaluated lazily give the eager results")
+    {
+    }
+
+  private:
+    void DoRun() override
+    {
+        Ptr<UniformRandomVariable> u = CreateObject<UniformRandomVariable>();
+        u->SetStream(11);
+        std::vector<double> x;
+        for (uint32_t i = 0; i < 400; ++i)
+        {
+            x.push_back(u->GetValue(0.0, 5000.0));
+        }
+        std::vector<std::pair<Time, uint32_t>> sends;
+        for (uint32_t burst = 0; burst < 5; ++burst)
+        {
+            for (uint32_t i = burst % 4; i < x.size(); i += 4)
+            {
+                sends.emplace_back(Seconds(1.0 + 0.1 * burst + u->GetValue(0.0, 0.01)), i);
+            }
+        }
+        Scene runs[2];
+        const double margins[2] = {6.0, 40.0};
+        for (uint32_t k = 0; k < 2; ++k)
+        {
+            Config::SetDefault("ns3::AbstractWifiChannel::EagerMargin", DoubleValue(margins[k]));
+            runs[k].kind = "abstract";
+            runs[k].x = x;
+            runs[k].sends = sends;
+            runs[k].Run();
+        }
+        Config::SetDefault("ns3::AbstractWifiChannel::EagerMargin", DoubleValue(6.0));
+        uint32_t receptions = 0;
+        for (const auto& [pair, n] : runs[1].rx)
+        {
+            receptions += n;
+        }
+        NS_TEST_ASSERT_MSG_GT(receptions, 20000u, "too few receptions to compare");
+        uint32_t rxDiffer = 0;
+        for (const auto& [pair, n] : runs[1].rx)
+        {
+            auto it = runs[0].rx.find(pair);
+            rxDiffer += (it == runs[0].rx.end() || it->second != n) ? 1 : 0;
+        }
+        rxDiffer += runs[0].rx.size() != runs[1].rx.size() ? 1 : 0;
+        uint32_t startsDiffer = 0;
+        for (uint32_t i = 0; i < x.size(); ++i)
+        {
+            startsDiffer += runs[0].txStart[i] != runs[1].txStart[i] ? 1 : 0;
+        }
+        NS_TEST_EXPECT_MSG_EQ(rxDiffer, 0u, "sender-receiver pairs with other receptions");
+        NS_TEST_EXPECT_MSG_EQ(startsDiffer, 0u, "senders with other transmission starts");
+    }
+};
+
+/**
+ * \ingroup intent-sharing-tests
  * \brief On a random scene the abstraction's delivery ratio by distance matches the stack's.
  */
 class PdrTestCase : public TestCase
@@ -805,6 +873,7 @@ class AbstractRadioTestSuite : public TestSuite
                     TestCase::QUICK);
         AddTestCase(new DeferTestCase, TestCase::QUICK);
         AddTestCase(new SummedSignalsTestCase, TestCase::QUICK);
+        AddTestCase(new LazyExactTestCase, TestCase::QUICK);
         AddTestCase(new DataRateTestCase, TestCase::QUICK);
         AddTestCase(new ExactConversionsTestCase, TestCase::QUICK);
         AddTestCase(new TwoRayWattsTestCase, TestCase::QUICK);
