@@ -18,7 +18,9 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <map>
 #include <memory>
+#include <random>
 
 using namespace ns3;
 
@@ -454,6 +456,120 @@ class IntentStoreTestCase : public TestCase
         NS_TEST_ASSERT_MSG_EQ(store.Find(3), nullptr, "the old one went");
         NS_TEST_ASSERT_MSG_EQ(store.Expire(4.5, 1.5), 0u, "exactly 1.5 s old is still fresh");
         NS_TEST_ASSERT_MSG_EQ(store.Expire(4.6, 1.5), 1u, "then it goes");
+    }
+};
+
+/**
+ * \ingroup intent-sharing-tests
+ * \brief The store against a plain map, over many senders, replacements, rejections, expiries
+ * and re-appearances.
+ */
+class IntentStoreTableTestCase : public TestCase
+{
+  public:
+    IntentStoreTableTestCase()
+        : TestCase("intent store: lookups, order and expiry agree with a map over 20 000 random "
+                   "operations on up to 600 senders")
+    {
+    }
+
+  private:
+    void DoRun() override
+    {
+        RoadGeometry road(5000.0, 3, 3.5, 1, true, 0.0);
+        const std::vector<VehicleParams> types = Types();
+        const std::vector<MscmTrajectoryPoint> pts =
+            ConstantAcceleration(0.0, 100.0, 20.0, 0.0, 0.5, 3, 0);
+        // Senders drawn from a wide, sparse range (vehicle identifiers of a 20 km road and
+        // beyond).
+        std::mt19937 rng(7);
+        std::uniform_int_distribution<uint32_t> pick(0, 599);
+        std::vector<uint32_t> ids(600);
+        for (uint32_t& id : ids)
+        {
+            id = std::uniform_int_distribution<uint32_t>(0, 1u << 20)(rng);
+        }
+        std::map<uint32_t, std::pair<double, double>> ref; // sender -> (timestamp, received)
+        IntentStore store;
+        double now = 0.0;
+        uint32_t mismatches = 0;
+        uint32_t expired = 0;
+        for (uint32_t op = 0; op < 20000; ++op)
+        {
+            now += 0.001;
+            const uint32_t sender = ids[pick(rng)];
+            const uint32_t what = rng() % 100;
+            if (what < 80)
+            {
+                // Mostly fresh Intents; a fifth are older than now (overtaken on the way).
+                const double ts = now - ((rng() % 5 == 0) ? 0.5 * (rng() % 4) : 0.0);
+                MscmMessage m = MakeIntent(sender, ts, 5.0, pts);
+                const bool stored = store.Add(ReceivedIntent::Create(m, road, types), now);
+                auto it = ref.find(sender);
+                const bool expect = it == ref.end() || ts > it->second.first;
+                if (expect)
+                {
+                    ref[sender] = {ts, now};
+                }
+                mismatches += stored != expect;
+            }
+            else if (what < 98)
+            {
+                const IntentStore::Entry* e = store.Find(sender);
+                auto it = ref.find(sender);
+                if ((e == nullptr) != (it == ref.end()))
+                {
+                    ++mismatches;
+                }
+                else if (e &&
+                         (e->sender != sender || e->timestamp != it->second.first ||
+                          e->receivedAt != it->second.second || e->intent->GetSender() != sender))
+                {
+                    ++mismatches;
+                }
+            }
+            else
+            {
+                const double maxAge = 0.5 + 0.01 * (rng() % 100);
+                uint32_t n = 0;
+                for (auto it = ref.begin(); it != ref.end();)
+                {
+                    if (now - it->second.first > maxAge)
+                    {
+                        it = ref.erase(it);
+                        ++n;
+                    }
+                    else
+                    {
+                        ++it;
+                    }
+                }
+                const uint32_t dropped = store.Expire(now, maxAge);
+                mismatches += dropped != n;
+                expired += dropped;
+            }
+            if (store.GetN() != ref.size())
+            {
+                ++mismatches;
+            }
+        }
+        NS_TEST_ASSERT_MSG_EQ(mismatches, 0u, "every answer as the map's");
+        NS_TEST_ASSERT_MSG_GT(expired, 1000u, "entries expired and senders came back");
+        NS_TEST_ASSERT_MSG_GT(ref.size(), 200u, "a store as large as a receiver's");
+        uint32_t k = 0;
+        bool ordered = store.GetN() == ref.size();
+        for (auto it = ref.begin(); ordered && it != ref.end(); ++it, ++k)
+        {
+            ordered = store.Get(k).sender == it->first;
+        }
+        NS_TEST_ASSERT_MSG_EQ(ordered, true, "entries in ascending sender order");
+        store.Clear();
+        NS_TEST_ASSERT_MSG_EQ(store.Find(ids[0]), nullptr, "cleared");
+        NS_TEST_ASSERT_MSG_EQ(
+            store.Add(ReceivedIntent::Create(MakeIntent(ids[0], now, 5.0, pts), road, types), now),
+            true,
+            "usable after Clear");
+        NS_TEST_ASSERT_MSG_NE(store.Find(ids[0]), nullptr, "found after Clear");
     }
 };
 
@@ -1344,6 +1460,7 @@ class IntentV2xTestSuite : public TestSuite
         AddTestCase(new ReceivedIntentTestCase, TestCase::QUICK);
         AddTestCase(new ReceivedIntentGridTestCase, TestCase::QUICK);
         AddTestCase(new IntentStoreTestCase, TestCase::QUICK);
+        AddTestCase(new IntentStoreTableTestCase, TestCase::QUICK);
         AddTestCase(new V2xExactIntentsTestCase, TestCase::QUICK);
         AddTestCase(new V2xSameStepTestCase, TestCase::QUICK);
         AddTestCase(new V2xNoIntentsTestCase, TestCase::QUICK);
