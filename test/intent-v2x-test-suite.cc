@@ -464,10 +464,10 @@ class IntentStoreTestCase : public TestCase
  * \brief The store against a plain map, over many senders, replacements, rejections, expiries
  * and re-appearances.
  */
-class IntentStoreTableTestCase : public TestCase
+class IntentStoreAgainstMapTestCase : public TestCase
 {
   public:
-    IntentStoreTableTestCase()
+    IntentStoreAgainstMapTestCase()
         : TestCase("intent store: lookups, order and expiry agree with a map over 20 000 random "
                    "operations on up to 600 senders")
     {
@@ -1460,7 +1460,7 @@ class IntentV2xTestSuite : public TestSuite
         AddTestCase(new ReceivedIntentTestCase, TestCase::QUICK);
         AddTestCase(new ReceivedIntentGridTestCase, TestCase::QUICK);
         AddTestCase(new IntentStoreTestCase, TestCase::QUICK);
-        AddTestCase(new IntentStoreTableTestCase, TestCase::QUICK);
+        AddTestCase(new IntentStoreAgainstMapTestCase, TestCase::QUICK);
         AddTestCase(new V2xExactIntentsTestCase, TestCase::QUICK);
         AddTestCase(new V2xSameStepTestCase, TestCase::QUICK);
         AddTestCase(new V2xNoIntentsTestCase, TestCase::QUICK);
