@@ -3,7 +3,7 @@
 # Copyright (c) 2026 The intent-sharing authors (see AUTHORS)
 """The study's tables and plots from a (merged) outcome database.
 
-  scenarios/report.py DB [--out DIR] [--no-plots] [--compare NAME ...]
+  scenarios/report.py [LABEL=]DB [[LABEL=]DB ...] [--out DIR] [--no-plots] [--compare NAME ...]
 
 Needs Debian's python3-numpy and python3-scipy, and python3-matplotlib for the plots
 (utils/bootstrap.sh installs them; from another python3 the script runs itself again with
@@ -45,10 +45,17 @@ of the configurations that differ in NAME alone, cell by cell: the first value (
 order) against each other one, % successful and successful and unsuccessful coordinations per
 vehicle-hour with their intervals, and whether the two intervals overlap (|difference| <= the
 sum of the half-widths), with a count of the figures that do; then the same pairs run by run
-(paired by seed and RngRun): the mean difference of the ended and successful coordinations,
-the triggers and the share of checks separated, with its 95 % interval (t), and the relative
+(paired by seed and RngRun): the mean difference of the ended, successful and unsuccessful
+coordinations, the triggers and the share of checks separated, with its 95 % interval (t), and the relative
 differences of the counts pooled over every cell. A NAME that tells no configurations apart is
 refused.
+
+Several databases (e.g. one campaign run with two builds) are reported together as if one,
+except that a configuration of each stays its own: the parameter database tells them apart,
+labelled LABEL where an argument is LABEL=DB, else by the fewest trailing components of the
+paths that differ (air10/outcomes.db, airfix/outcomes.db). --compare database sets every other
+database against the first given, cell by cell and run by run. The same database twice, or two
+with one label, is refused.
 
 Plots, PNG and PDF, one figure per file, 3.5 in wide (a paper column), 95 % intervals as
 error bars:
@@ -367,6 +374,9 @@ def varying(groups):
         # The radio (and penetration) from its columns: absent (not "-") where the run has
         # none (ideal channel).
         values.update({k: v for k, v in radio_of(g["runs"][0]).items() if v is not None})
+        if "database" in g:
+            # Several databases reported together: each one's label (see database_labels).
+            values["database"] = g["database"]
         flat[cid] = values
     keys = set()
     for v in flat.values():
@@ -432,7 +442,7 @@ def summarize(groups):
             separated = r["checks_separated"] if "checks_separated" in keys else None
             pdr, cbr = g.get("channel", {}).get(r["run_id"], (None, None))
             per_run[(r["seed"], r["run"])] = {
-                "ended": n_total, "successful": n_ok,
+                "ended": n_total, "successful": n_ok, "unsuccessful": n_total - n_ok,
                 "triggers": r["triggers"] if "triggers" in keys else None,
                 "separated": (separated / checks if checks and separated is not None
                               else None),
@@ -441,6 +451,7 @@ def summarize(groups):
             "scenario": first["scenario"], "density": first["density"],
             "predictor": first["predictor"], "variant": labels[cid], "config_id": g["config_id"],
             "group": cid, "axes": axes[cid],
+            "order": {"database": g["database_index"]} if "database" in g else {},
             "runs": len(runs), "vehicle_hours": sum(vh), "coordinations": sum(total),
             "successful": sum(ok), "unsuccessful": sum(bad),
             "negotiation_failed": sum(neg), "execution_failed": sum(exe),
@@ -548,13 +559,15 @@ def compare(rows, name):
         cells.setdefault((r["scenario"], r["density"], r["predictor"], other), []).append(r)
     out = []
     for (scenario, density, predictor, other), group in cells.items():
-        group.sort(key=lambda r: numeric_key(r["axes"][name]))
+        # The databases in the order given (the first is the reference), other values
+        # ascending.
+        group.sort(key=lambda r: (r["order"].get(name, 0), numeric_key(r["axes"][name])))
         ref = group[0]
         for r in group[1:]:
             c = {"scenario": scenario, "density": density, "predictor": predictor,
                  "other": ", ".join("%s=%s" % kv for kv in other),
                  "reference": ref["axes"][name], "value": r["axes"][name],
-                 "runs": (ref["runs"], r["runs"])}
+                 "runs": (ref["runs"], r["runs"]), "value_order": r["order"].get(name, 0)}
             c["paired"] = paired_differences(ref, r)
             for key, _ in COMPARED:
                 a, b = ref[key], r[key]
@@ -566,7 +579,7 @@ def compare(rows, name):
             out.append(c)
     out.sort(key=lambda c: (c["scenario"] != "no-obstacle", c["scenario"], c["density"],
                             PREDICTOR_ORDER.get(c["predictor"], 9), c["predictor"], c["other"],
-                            numeric_key(c["value"])))
+                            c["value_order"], numeric_key(c["value"])))
     return out
 
 
@@ -574,6 +587,7 @@ def compare(rows, name):
 # RngRun): counts after the warm-up, and the share of trigger checks the separation rule skipped.
 PAIRED = [("ended", "ended coordinations", True),
           ("successful", "successful", True),
+          ("unsuccessful", "unsuccessful", True),
           ("triggers", "triggers (whole run)", True),
           ("separated", "share of checks separated", False),
           ("busy", "channel busy ratio", False),
@@ -1261,20 +1275,70 @@ def make_plots(groups, rows, channel, out_dir):
                 + plot_channel(channel, out_dir))
 
 
+def database_labels(args):
+    """The databases of the command line, [(label, path)]: an argument LABEL=PATH names its
+    database (unless it is itself an existing file), another one is labelled by the fewest
+    trailing components of the paths that tell every such database apart (air10/outcomes.db
+    and airfix/outcomes.db). A database given twice, or two with one label, is refused."""
+    named = []
+    for arg in args:
+        label, sep, path = arg.partition("=")
+        if sep and label and path and not os.path.isfile(arg):
+            named.append((label, path))
+        else:
+            named.append((None, arg))
+    real = [os.path.realpath(path) for _, path in named]
+    for k, path in enumerate(real):
+        if path in real[:k]:
+            raise outcomes.OutcomeError("%s: the same database given twice" % named[k][1])
+    parts = [os.path.normpath(os.path.abspath(path)).split(os.sep) for _, path in named]
+    unnamed = [p for (label, _), p in zip(named, parts) if label is None]
+    depth = 1
+    while unnamed and depth < max(len(p) for p in unnamed) and len(
+            {tuple(p[-depth:]) for p in unnamed}) < len(unnamed):
+        depth += 1
+    out = [(label or "/".join(p[-depth:]), path) for (label, path), p in zip(named, parts)]
+    labels = [label for label, _ in out]
+    for label in labels:
+        if labels.count(label) > 1:
+            raise outcomes.OutcomeError("two databases labelled %s" % label)
+    return out
+
+
 def report(db, out_dir, plots=True, compare_names=()):
     """Writes the tables (and plots); returns (rows, markdown text, files written).
+    db: a database's path, or a list of them (see database_labels: with more than one, each
+    one's runs are their own configurations, told apart by the parameter database).
     compare_names: parameters whose values to set side by side (see compare)."""
     require_libraries()
-    con = outcomes.connect(db)
-    try:
-        groups = load_groups(con)
-        ignored = con.execute("SELECT count(*) FROM runs WHERE status != 'complete'").fetchone()[0]
-        if not groups:
-            raise outcomes.OutcomeError("%s: no complete run" % db)
-        rows = summarize(groups)
-        channel = load_channel(con, groups, rows)
-    finally:
-        con.close()
+    dbs = database_labels([db] if isinstance(db, str) else db)
+    groups, channel_of, ignored = {}, [], 0
+    for index, (label, path) in enumerate(dbs):
+        con = outcomes.connect(path)
+        try:
+            found = load_groups(con)
+            ignored += con.execute(
+                "SELECT count(*) FROM runs WHERE status != 'complete'").fetchone()[0]
+            if not found:
+                raise outcomes.OutcomeError("%s: no complete run" % path)
+            if len(dbs) > 1:
+                # The same configuration (and run identifiers) in two databases stays two.
+                found = {(label,) + key: dict(g, database=label, database_index=index)
+                         for key, g in found.items()}
+            groups.update(found)
+            channel_of.append((path, list(found)))
+        finally:
+            con.close()
+    rows = summarize(groups)
+    channel = []
+    for path, keys in channel_of:
+        con = outcomes.connect(path)
+        try:
+            channel += load_channel(con, {k: groups[k] for k in keys}, rows)
+        finally:
+            con.close()
+    channel.sort(key=lambda c: (c["scenario"], c["density"], c["predictor"], c["variant"],
+                                c["radio"]))
     text = markdown(rows, ignored)
     for name in compare_names:
         text += "\n" + compare_markdown(compare(rows, name), name)
@@ -1327,7 +1391,10 @@ def debian_python():
 
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
-    p.add_argument("db", help="outcome database (e.g. a campaign's merged outcomes.db)")
+    p.add_argument("db", nargs="+", metavar="[LABEL=]DB",
+                   help="outcome database (e.g. a campaign's merged outcomes.db); several are "
+                   "reported side by side, told apart as the parameter database (--compare "
+                   "database sets them against the first)")
     p.add_argument("--out", help="output directory (default: beside the database, report/)")
     p.add_argument("--no-plots", action="store_true",
                    help="tables and CSV only (no matplotlib needed)")
@@ -1335,7 +1402,12 @@ def main(argv=None):
                    help="set the configurations that differ in NAME alone side by side (e.g. "
                    "radio), with whether their intervals overlap; may be repeated")
     args = p.parse_args(argv)
-    out_dir = args.out or os.path.join(os.path.dirname(os.path.abspath(args.db)), "report")
+    try:
+        first = database_labels(args.db)[0][1]
+    except outcomes.OutcomeError as e:
+        print("report: %s" % e, file=sys.stderr)
+        return 1
+    out_dir = args.out or os.path.join(os.path.dirname(os.path.abspath(first)), "report")
     missing = missing_packages(not args.no_plots)
     if missing:
         # Debian's packages belong to /usr/bin/python3; another python3 first in PATH (pyenv,

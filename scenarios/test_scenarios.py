@@ -788,6 +788,80 @@ class ReportVariants(unittest.TestCase):
                     self.assertGreater(os.path.getsize(path), 1000, path)
 
 
+
+class ReportDatabases(unittest.TestCase):
+    """Several databases reported together: one campaign run with two builds (the same
+    configuration and run identifiers in both) stays two configurations, compared against the
+    first database given."""
+
+    @staticmethod
+    def campaign(path, failures, pdr):
+        """baseline, RngRun 1-3, 40 successful each, `failures[k]` execution failures; the
+        delivery ratio `pdr` at 300-600 m (channel metrics under the same run identifiers)."""
+        make_db(path, [dict(scenario="no-obstacle", density=15.0, predictor="baseline",
+                            run=k + 1, vh=10.0, status="complete", success=[0.0] * 40,
+                            negotiation=0, execution=n, run_id="b%d" % k, config="B",
+                            options={"channel": "wave"}, radio="abstract")
+                       for k, n in enumerate(failures)])
+        for k in range(len(failures)):
+            add_channel(path, "b%d" % k, "abstract", {300.0: (1000, round(1000 * pdr), 0)})
+
+    def test_two_builds_compared(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            old, new = os.path.join(tmp, "old.db"), os.path.join(tmp, "new.db")
+            self.campaign(old, [20, 22, 24], 0.8)
+            self.campaign(new, [18, 21, 21], 0.6)
+            # "pre" is given first, though "fix" comes first in ascending order.
+            rows, text, _ = report.report(["pre=" + old, "fix=" + new], tmp, plots=False,
+                                          compare_names=["database"])
+            self.assertEqual(sorted((r["variant"], r["runs"]) for r in rows),
+                             [("database=fix", 3), ("database=pre", 3)], "not pooled")
+            (c,) = report.compare(rows, "database")
+            self.assertEqual((c["reference"], c["value"]), ("pre", "fix"))
+            d = c["paired"]
+            self.assertEqual(d["pairs"], 3)
+            self.assertAlmostEqual(d["unsuccessful"]["mean"], -2.0)
+            self.assertEqual(d["unsuccessful"]["positive"], 0)
+            self.assertAlmostEqual(d["successful"]["mean"], 0.0)
+            self.assertAlmostEqual(sum(d["unsuccessful"]["relative"]), -2 / 20 - 1 / 22 - 3 / 24)
+            self.assertIn("| fix - pre | 3 |", text)
+            # Each database's channel metrics, though the run identifiers are the same.
+            with open(os.path.join(tmp, "channel-pdr.csv")) as f:
+                pdr = {r["variant"]: (r["runs"], float(r["pdr"])) for r in csv.DictReader(f)}
+            self.assertEqual(pdr, {"database=pre": ("3", 0.8), "database=fix": ("3", 0.6)})
+
+    def test_labels(self):
+        """Without LABEL=, the fewest trailing path components that differ; the same database
+        twice, two with one label, one without a complete run: refused, with the reason."""
+        with tempfile.TemporaryDirectory() as tmp:
+            for d in ("a", "b"):
+                os.mkdir(os.path.join(tmp, d))
+                self.campaign(os.path.join(tmp, d, "outcomes.db"), [20, 22, 24], 0.8)
+            a, b = (os.path.join(tmp, d, "outcomes.db") for d in ("a", "b"))
+            self.assertEqual(report.database_labels([a, b]),
+                             [("a/outcomes.db", a), ("b/outcomes.db", b)])
+            self.assertEqual(report.database_labels([a, "x=" + b]), [("outcomes.db", a), ("x", b)])
+            rows, _, _ = report.report([b, a], tmp, plots=False)
+            (c,) = report.compare(rows, "database")
+            self.assertEqual((c["reference"], c["value"]), ("b/outcomes.db", "a/outcomes.db"))
+            self.assertEqual(c["paired"]["ended"]["mean"], 0.0)
+            for args, message in (
+                    ([a, os.path.join(tmp, "b", "..", "a", "outcomes.db")], "given twice"),
+                    (["x=" + a, "x=" + b], "two databases labelled x"),
+                    ([a, os.path.join(tmp, "none.db")], "no such database")):
+                err = io.StringIO()
+                with redirect_stderr(err), redirect_stdout(io.StringIO()):
+                    self.assertEqual(report.main(args + ["--no-plots", "--out", tmp]), 1)
+                self.assertIn(message, err.getvalue())
+            running = os.path.join(tmp, "running.db")
+            make_db(running, [dict(scenario="no-obstacle", density=15.0, predictor="baseline",
+                                   run=1, vh=1.0, status="running", success=[], negotiation=0,
+                                   execution=0, run_id="r", config="B")])
+            with self.assertRaises(report.outcomes.OutcomeError) as e:
+                report.report([a, running], tmp, plots=False)
+            self.assertIn("running.db: no complete run", str(e.exception))
+
+
 CHANNEL_SCHEMA = """
 CREATE TABLE channel_metrics (run_id TEXT NOT NULL, radio TEXT NOT NULL, metric TEXT NOT NULL,
     lower REAL, upper REAL, count INTEGER NOT NULL, value REAL);
