@@ -1114,7 +1114,9 @@ def plot_sweeps(rows, out_dir):
 
         categories = None
         if scale is None:
-            categories = sorted({str(xvalue(r)) for r in srows})
+            # Databases in the order given, other categories sorted.
+            categories = [str(v) for _, v in sorted(
+                {(r["order"].get(x, 0), str(xvalue(r))) for r in srows})]
         lines = {}
         for r in srows:
             lines.setdefault(line_key(r), []).append(r)

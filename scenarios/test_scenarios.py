@@ -829,6 +829,11 @@ class ReportDatabases(unittest.TestCase):
             with open(os.path.join(tmp, "channel-pdr.csv")) as f:
                 pdr = {r["variant"]: (r["runs"], float(r["pdr"])) for r in csv.DictReader(f)}
             self.assertEqual(pdr, {"database=pre": ("3", 0.8), "database=fix": ("3", 0.6)})
+            # The plots' categories in the order given too.
+            (plot,) = [p for p in report.plot_sweeps(rows, tmp)
+                       if p.name == "successful-percent-no-obstacle"]
+            ticks = [t.get_text() for t in plot.figure.axes[0].get_xticklabels()]
+            self.assertEqual(ticks, ["pre", "fix"])
 
     def test_labels(self):
         """Without LABEL=, the fewest trailing path components that differ; the same database
