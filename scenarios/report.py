@@ -46,9 +46,9 @@ order) against each other one, % successful and successful and unsuccessful coor
 vehicle-hour with their intervals, and whether the two intervals overlap (|difference| <= the
 sum of the half-widths), with a count of the figures that do; then the same pairs run by run
 (paired by seed and RngRun): the mean difference of the ended, successful and unsuccessful
-coordinations, the triggers and the share of checks separated, with its 95 % interval (t), and the relative
-differences of the counts pooled over every cell. A NAME that tells no configurations apart is
-refused.
+coordinations, the triggers and the share of checks separated, with its 95 % interval (t), and
+the relative differences of the counts pooled over every cell. A NAME that tells no
+configurations apart is refused.
 
 Several databases (e.g. one campaign run with two builds) are reported together as if one,
 except that a configuration of each stays its own: the parameter database tells them apart,
