@@ -869,8 +869,6 @@ def load_channel(con, groups, rows):
                         "predictor": r["predictor"], "variant": r["variant"],
                         "axes": r["axes"], "radio": radio, "runs": len(runs), "bins": bins,
                         "pdr_runs": pdr_runs, "hists": hists})
-    out.sort(key=lambda c: (c["scenario"], c["density"], c["predictor"], c["variant"],
-                            c["radio"]))
     return out
 
 
@@ -1307,17 +1305,21 @@ def database_labels(args):
     return out
 
 
-def report(db, out_dir, plots=True, compare_names=()):
+def report(db, out_dir=None, plots=True, compare_names=()):
     """Writes the tables (and plots); returns (rows, markdown text, files written).
     db: a database's path, or a list of them (see database_labels: with more than one, each
     one's runs are their own configurations, told apart by the parameter database).
+    out_dir: default report/ beside the (first) database.
     compare_names: parameters whose values to set side by side (see compare)."""
     require_libraries()
     dbs = database_labels([db] if isinstance(db, str) else db)
-    groups, channel_of, ignored = {}, [], 0
-    for index, (label, path) in enumerate(dbs):
-        con = outcomes.connect(path)
-        try:
+    out_dir = out_dir or os.path.join(os.path.dirname(os.path.abspath(dbs[0][1])), "report")
+    # Each database's connection and its groups' keys; open until its channel metrics are read.
+    groups, opened, keys_of, ignored = {}, [], [], 0
+    try:
+        for index, (label, path) in enumerate(dbs):
+            con = outcomes.connect(path)
+            opened.append(con)
             found = load_groups(con)
             ignored += con.execute(
                 "SELECT count(*) FROM runs WHERE status != 'complete'").fetchone()[0]
@@ -1328,16 +1330,13 @@ def report(db, out_dir, plots=True, compare_names=()):
                 found = {(label,) + key: dict(g, database=label, database_index=index)
                          for key, g in found.items()}
             groups.update(found)
-            channel_of.append((path, list(found)))
-        finally:
-            con.close()
-    rows = summarize(groups)
-    channel = []
-    for path, keys in channel_of:
-        con = outcomes.connect(path)
-        try:
+            keys_of.append(list(found))
+        rows = summarize(groups)
+        channel = []
+        for con, keys in zip(opened, keys_of):
             channel += load_channel(con, {k: groups[k] for k in keys}, rows)
-        finally:
+    finally:
+        for con in opened:
             con.close()
     channel.sort(key=lambda c: (c["scenario"], c["density"], c["predictor"], c["variant"],
                                 c["radio"]))
@@ -1404,12 +1403,6 @@ def main(argv=None):
                    help="set the configurations that differ in NAME alone side by side (e.g. "
                    "radio), with whether their intervals overlap; may be repeated")
     args = p.parse_args(argv)
-    try:
-        first = database_labels(args.db)[0][1]
-    except outcomes.OutcomeError as e:
-        print("report: %s" % e, file=sys.stderr)
-        return 1
-    out_dir = args.out or os.path.join(os.path.dirname(os.path.abspath(first)), "report")
     missing = missing_packages(not args.no_plots)
     if missing:
         # Debian's packages belong to /usr/bin/python3; another python3 first in PATH (pyenv,
@@ -1424,7 +1417,7 @@ def main(argv=None):
                  "without matplotlib"), file=sys.stderr)
         return 1
     try:
-        _, text, files = report(args.db, out_dir, not args.no_plots, args.compare)
+        _, text, files = report(args.db, args.out, not args.no_plots, args.compare)
     except outcomes.OutcomeError as e:
         print("report: %s" % e, file=sys.stderr)
         return 1
