@@ -788,7 +788,6 @@ class ReportVariants(unittest.TestCase):
                     self.assertGreater(os.path.getsize(path), 1000, path)
 
 
-
 class ReportDatabases(unittest.TestCase):
     """Several databases reported together: one campaign run with two builds (the same
     configuration and run identifiers in both) stays two configurations, compared against the
