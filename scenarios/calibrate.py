@@ -79,7 +79,11 @@ Starting from another fit: --start-from DIR2 [--start-top K] queues, in a new st
 best complete trials (default 5; lowest objective first, duplicates of the defaults or of each
 other skipped) right after the defaults, before TPE's own, e.g. a study-scale fit started from
 a reduced-scale one; TPE then learns from their study-scale objectives. DIR2 must search every
-parameter this study searches. Nothing is queued when DIR already holds trials.
+parameter this study searches. Nothing is queued when DIR already holds trials. --start-from
+PROFILE (a .profile file, or NAME of scenarios/profiles/NAME.profile) queues that profile's
+values instead, one trial: an exported fit whose directory is gone or was made elsewhere; it must
+give every searched parameter, inside its range (its other options, the fit's --set, are not
+used).
 
 SLURM: --slurm writes DIR/slurm/calibrate-<time>.sbatch, an array of --slurm-workers tasks
 that each run trials against the same storage until the budget is reached (Optuna's workers
@@ -408,14 +412,16 @@ class Study:
             self.cfg = dict(DEFAULTS)
             self.cfg.update(given)
             other = self.cfg.get("start_from")
-            if other and not Study(other).exists():
+            if other and not os.path.isfile(other) and not Study(other).exists():
                 raise CalibrationError("--start-from %s: not a calibration directory (no "
-                                       "calibration.json)" % other)
+                                       "calibration.json) nor a profile file" % other)
             if other and os.path.abspath(other) == self.dir:
                 raise CalibrationError("--start-from %s: the study's own directory" % other)
             self.cfg["storage"] = self.storage_url or "sqlite:///%s" % os.path.join(
                 self.dir, "study.db")
             self.storage_url = self.cfg["storage"]
+            if other and os.path.isfile(other):
+                profile_values(self.cfg, other)  # a profile that cannot start: nothing written
         check_settings(self.cfg)
         return self
 
@@ -495,6 +501,8 @@ def start_values(cfg):
     other_dir = cfg.get("start_from")
     if not other_dir:
         return []
+    if os.path.isfile(other_dir):
+        return [(profile_values(cfg, other_dir), "profile %s" % other_dir)]
     other = Study(other_dir)
     if not other.exists():
         raise CalibrationError("--start-from %s: not a calibration directory (no "
@@ -524,6 +532,47 @@ def start_values(cfg):
         out.append((values, "%s trial %d, objective %.4f (%s)" % (
             other.dir, t.number, t.value, scale_text(other.cfg))))
     return out
+
+
+def profile_values(cfg, path):
+    """This study's searched values read from a profile file (an exported fit: --start-from
+    PROFILE, where the fit's directory is gone or was made elsewhere). Every searched parameter
+    that applies must be there, with the same value on each of its options, inside its range and
+    on its step; the profile's other options (the fit's --set) are not used."""
+    given = {}
+    for o in read_profile(path):
+        name, value = o[2:].split("=", 1)
+        given[name] = value
+
+    def pick(p):
+        texts = [given.get(o) for o in p.options]
+        if any(t is None for t in texts):
+            raise CalibrationError("--start-from %s: no --%s=VALUE, which this study searches"
+                                   % (path, p.options[texts.index(None)]))
+        if len(set(texts)) > 1:
+            raise CalibrationError("--start-from %s: %s differ (%s): one value for %s" % (
+                path, " and ".join(p.options), " and ".join(texts), p.name))
+        text = texts[0]
+        if p.kind == "choice":
+            if text not in p.choices:
+                raise CalibrationError("--start-from %s: %s=%s, not one of %s" % (
+                    path, p.options[0], text, " / ".join(p.choices)))
+            return text
+        number = text[:-len(p.unit)] if p.unit and text.endswith(p.unit) else text
+        try:
+            value = float(number)
+        except ValueError:
+            raise CalibrationError("--start-from %s: %s=%s is not a number%s" % (
+                path, p.options[0], text, " of " + p.unit if p.unit else ""))
+        steps = (value - p.low) / p.step
+        if not (p.low - 1e-9 <= value <= p.high + 1e-9) or abs(steps - round(steps)) > 1e-6:
+            raise CalibrationError("--start-from %s: %s=%s is outside this study's %s (%s)" % (
+                path, p.options[0], text, p.name, p.describe()))
+        # The value Optuna's grid holds (low + k * step), so the trial is the profile's.
+        grid = p.format(p.low + round(steps) * p.step)
+        return float(grid[:len(grid) - len(p.unit)])
+
+    return searched_values(cfg, pick)
 
 
 def ended(trial, retried):
@@ -917,7 +966,7 @@ def given_settings(args):
         if v is not None:
             given[k] = v
     if args.start_from is not None:
-        given["start_from"] = os.path.abspath(args.start_from)
+        given["start_from"] = start_from_path(args.start_from)
         given.setdefault("start_top", DEFAULTS["start_top"])
     if args.set is not None:
         given["set"] = [s.lstrip("-") for s in args.set]
@@ -925,6 +974,20 @@ def given_settings(args):
         if k in given:
             given[k] = float(given[k])
     return given
+
+
+def start_from_path(text):
+    """--start-from: a calibration directory, else a profile (a file, or NAME of
+    scenarios/profiles/NAME.profile) when one exists, else the path as given (refused later as
+    neither)."""
+    path = os.path.abspath(text)
+    if os.path.isdir(path) or os.path.isfile(path):
+        return path
+    try:
+        profile = profile_path(text)
+    except CalibrationError:
+        return path
+    return profile if os.path.isfile(profile) else path
 
 
 def resolve_binary(st, args):
@@ -968,9 +1031,10 @@ def main(argv=None, runner=None):
                    "searched parameter")
     p.add_argument("--sampler-seed", type=int, dest="sampler_seed",
                    help="TPE's seed (default %d)" % DEFAULTS["sampler_seed"])
-    p.add_argument("--start-from", dest="start_from", metavar="DIR",
+    p.add_argument("--start-from", dest="start_from", metavar="DIR|PROFILE",
                    help="a new study's trials after the defaults: the best of the calibration "
-                   "in DIR (e.g. a fit at reduced scale, to start one at the study's scale)")
+                   "in DIR (e.g. a fit at reduced scale, to start one at the study's scale), "
+                   "or the values of an exported profile (a file or a name)")
     p.add_argument("--start-top", dest="start_top", type=int, metavar="K",
                    help="with --start-from: its K best complete trials (default %d)" %
                    DEFAULTS["start_top"])

@@ -481,6 +481,56 @@ class StartFrom(unittest.TestCase):
             with self.assertRaises(SystemExit), redirect_stderr(io.StringIO()):
                 calibrate.main([c, "--start-top", "2"], runner=stub_runner)
 
+    def test_profile_queued(self):
+        """--start-from PROFILE queues the profile's values as the trial after the defaults (an
+        exported fit whose directory is gone); a profile without a searched parameter, with two
+        values for one, or with one outside the range is refused before anything is written;
+        a NAME finds scenarios/profiles/NAME.profile."""
+        with tempfile.TemporaryDirectory() as tmp:
+            program = stand_in(tmp)
+            a, b = os.path.join(tmp, "a"), os.path.join(tmp, "b")
+            rc, _, err = quiet(calibrate.main, [a, "--binary", program, "--budget", "8",
+                                                "--seeds", "1"], runner=stub_runner)
+            self.assertEqual(rc, 0, err)
+            first = calibrate.Study(a).load().optuna_study(create=False)
+            profile = os.path.join(tmp, "fit.profile")
+            rc, _, err = quiet(calibrate.main, [a, "--export", profile], runner=stub_runner)
+            self.assertEqual(rc, 0, err)
+            argv = [b, "--binary", program, "--seeds", "1", "--start-from", profile]
+            rc, _, err = quiet(calibrate.main, argv + ["--budget", "3"], runner=stub_runner)
+            self.assertEqual(rc, 0, err)
+            trials = calibrate.Study(b).load().optuna_study(create=False).trials
+            self.assertTrue(trials[0].user_attrs.get("defaults"))
+            self.assertEqual(trials[1].params, first.best_trial.params)
+            self.assertNotEqual(trials[1].params, trials[0].params)
+            self.assertEqual(trials[1].user_attrs["start_from"], "profile " + profile)
+            self.assertAlmostEqual(trials[1].value, first.best_trial.value, places=9)
+            self.assertNotIn("start_from", trials[2].user_attrs)
+            lines = open(profile).read().splitlines()
+            car = calibrate.HT + "CarPoliteness"
+            broken = {
+                "no --ns3::CoordinationController::Separation=VALUE":
+                    [x for x in lines if "Separation=" not in x],
+                "differ": [x.replace(car + "=", car + "=0.9 #") if car in x else x
+                           for x in lines],
+                "outside this study's dPred": [
+                    "--dPred=700" if x.startswith("--dPred=") else x for x in lines],
+                "outside this study's politeness": [
+                    x.replace("Politeness=", "Politeness=0.333 #") for x in lines],
+            }
+            for i, (message, text) in enumerate(sorted(broken.items())):
+                bad = os.path.join(tmp, "bad%d.profile" % i)
+                with open(bad, "w") as f:
+                    f.write("\n".join(text) + "\n")
+                c = os.path.join(tmp, "c%d" % i)
+                rc, _, err = quiet(calibrate.main, [c, "--binary", program, "--start-from",
+                                                    bad], runner=stub_runner)
+                self.assertEqual(rc, 2, message)
+                self.assertIn(message, err)
+                self.assertFalse(os.path.exists(c), message)
+        self.assertEqual(calibrate.start_from_path("calibrated"),
+                         os.path.join(calibrate.PROFILES, "calibrated.profile"))
+
 
 def default_binary():
     return os.path.join(ROOT, "build", "ns-3.37-default", "build", "contrib", "intent-sharing",
