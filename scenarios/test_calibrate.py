@@ -225,8 +225,11 @@ class Resume(unittest.TestCase):
         self.assertEqual(rc, 130, err)
         self.assertIn("queued again", err)
         self.assertEqual(len(self.invocations()), 4, "RngRun 1 of the four cells")
+        # The trial's campaign counts its complete runs, not those it was not asked to run.
+        self.assertIn("campaign: 8 runs, 0 complete, 4 to run", err)
         rc, out, err = quiet(calibrate.main, self.argv + ["--budget", "1"])
         self.assertEqual(rc, 0, err)
+        self.assertIn("campaign: 8 runs, 4 complete, 4 to run", err)
         again = self.invocations()[4:]
         self.assertEqual(len(again), 4, "only RngRun 2 runs again")
         self.assertTrue(all("--RngRun=2" in a for a in again))
