@@ -437,17 +437,22 @@ class KnownMinimum(unittest.TestCase):
 
 
 class StartFrom(unittest.TestCase):
+    def first_fit(self, tmp, budget):
+        """(program, a, b, study): a stand-in program, a fit of `budget` one-seed trials in
+        tmp/a and the path tmp/b for a study started from it."""
+        program = stand_in(tmp)
+        a, b = os.path.join(tmp, "a"), os.path.join(tmp, "b")
+        rc, _, err = quiet(calibrate.main, [a, "--binary", program, "--budget", str(budget),
+                                            "--seeds", "1"], runner=stub_runner)
+        self.assertEqual(rc, 0, err)
+        return program, a, b, calibrate.Study(a).load().optuna_study(create=False)
+
     def test_best_trials_queued_first(self):
         """A study started from another runs the other's best trials, best first, right after
         the defaults, then TPE's; resumed, it queues nothing again; a directory that holds no
         calibration is refused before anything is written."""
         with tempfile.TemporaryDirectory() as tmp:
-            program = stand_in(tmp)
-            a, b = os.path.join(tmp, "a"), os.path.join(tmp, "b")
-            rc, _, err = quiet(calibrate.main, [a, "--binary", program, "--budget", "12",
-                                                "--seeds", "1"], runner=stub_runner)
-            self.assertEqual(rc, 0, err)
-            first = calibrate.Study(a).load().optuna_study(create=False)
+            program, a, b, first = self.first_fit(tmp, 12)
             complete = [t for t in first.trials
                         if t.state == calibrate.optuna.trial.TrialState.COMPLETE]
             best = sorted(complete, key=lambda t: (t.value, t.number))
@@ -490,12 +495,7 @@ class StartFrom(unittest.TestCase):
         values for one, or with one outside the range is refused before anything is written;
         a NAME finds scenarios/profiles/NAME.profile."""
         with tempfile.TemporaryDirectory() as tmp:
-            program = stand_in(tmp)
-            a, b = os.path.join(tmp, "a"), os.path.join(tmp, "b")
-            rc, _, err = quiet(calibrate.main, [a, "--binary", program, "--budget", "8",
-                                                "--seeds", "1"], runner=stub_runner)
-            self.assertEqual(rc, 0, err)
-            first = calibrate.Study(a).load().optuna_study(create=False)
+            program, a, b, first = self.first_fit(tmp, 8)
             profile = os.path.join(tmp, "fit.profile")
             rc, _, err = quiet(calibrate.main, [a, "--export", profile], runner=stub_runner)
             self.assertEqual(rc, 0, err)
