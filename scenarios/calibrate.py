@@ -981,7 +981,7 @@ def start_from_path(text):
     scenarios/profiles/NAME.profile) when one exists, else the path as given (refused later as
     neither)."""
     path = os.path.abspath(text)
-    if os.path.isdir(path) or os.path.isfile(path):
+    if os.path.exists(path):
         return path
     try:
         profile = profile_path(text)

@@ -348,11 +348,10 @@ def fmt_time(seconds):
 
 
 def run_local(campaign, todo, jobs):
-    runs = campaign.runs()
-    total = len(runs)
+    total = len(campaign.runs())
     # Counted, not inferred from todo: a caller may run part of the pending runs (calibrate.py
     # runs a trial seed by seed).
-    done0 = sum(1 for n, _ in runs if campaign.status(n) == "complete")
+    done0 = campaign.counts()["complete"]
     print("campaign: %d runs, %d complete, %d to run on %d workers" % (
         total, done0, len(todo), jobs), file=sys.stderr)
     if not todo:
