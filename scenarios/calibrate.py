@@ -12,6 +12,8 @@ scenarios/campaign.py, the study in an SQLite file, so the same command resumes 
   scenarios/calibrate.py DIR --slurm [--slurm-workers W] [--slurm-arg ARGS] [--dry-run]
   scenarios/calibrate.py DIR --status         every trial so far and the best one
   scenarios/calibrate.py DIR --export NAME    the best trial as scenarios/profiles/NAME.profile
+  scenarios/calibrate.py DIR --record FILE    the study, every trial, as a JSON record
+  scenarios/calibrate.py DIR --restore FILE   a new study from a record, to resume it
 
 What is searched (every option exists in highway-intent; the first trial is the defaults, the
 study's text as the manual reads it; the other trials are TPE's). Per parameter: its options,
@@ -95,6 +97,15 @@ Exporting: --export NAME writes the best complete trial's options, one per line,
 comment saying where it came from, to scenarios/profiles/NAME.profile (a NAME with a '/' or
 ending in .profile is a path); highway-intent --profile=NAME reads it, options given on its
 command line override the profile's.
+
+Records: --record FILE writes the study's settings and every trial (state, values, objective
+after each seed, attributes) to a JSON file, run nothing; --restore FILE creates, in a new
+DIR, the study the record holds, trial for trial (a trial that was running is failed and queued
+again, as for a gone worker), runs nothing, and the usual command resumes it there: TPE sees the
+same history and proposes what the recorded study would have. A record keeps a fit whose
+directory may not outlive its machine (the trials' runs are not in it, only their results).
+--restore takes --storage, --binary, --build-profile and --no-build, not the settings, which are
+the record's.
 """
 
 import argparse
@@ -788,8 +799,11 @@ def summary(st):
     out = ["Calibration in %s (%s; the fit is at %s)" % (st.dir, scale_text(st.cfg),
                                                           scale_words(st.cfg)), ""]
     if st.cfg.get("start_from"):
-        out += ["Started from the %d best trials of %s (after the defaults)." % (
-            st.cfg["start_top"], st.cfg["start_from"]), ""]
+        out += [("Started from the profile %s (after the defaults)." % st.cfg["start_from"])
+                if st.cfg["start_from"].endswith(".profile")
+                or os.path.isfile(st.cfg["start_from"]) else
+                "Started from the %d best trials of %s (after the defaults)." % (
+                    st.cfg["start_top"], st.cfg["start_from"]), ""]
     out += ["| trial | state | objective | seeds | " + " | ".join(names) + " |",
             "|" + "---|" * (4 + len(names))]
     for t in study.get_trials(deepcopy=False):
@@ -864,6 +878,123 @@ def export(st, name, now=None):
         f.write("\n".join(lines) + "\n")
     os.replace(tmp, path)
     return path
+
+
+RECORD_FORMAT = "intent-sharing calibration record 1"
+RECORD_SKIPPED = ("storage", "binary")  # the machine's, not the study's
+
+
+def record(st, path):
+    """Writes the study (its settings and every trial) to path as JSON; returns the number of
+    trials."""
+    study = st.optuna_study(create=False)
+    trials = []
+    for t in study.get_trials(deepcopy=False):
+        trials.append({
+            "number": t.number, "state": t.state.name, "value": t.value, "params": t.params,
+            "distributions": {k: json.loads(optuna.distributions.distribution_to_json(d))
+                              for k, d in t.distributions.items()},
+            "intermediate_values": {str(k): v for k, v in sorted(
+                t.intermediate_values.items())},
+            "user_attrs": t.user_attrs, "system_attrs": t.system_attrs})
+    data = {"format": RECORD_FORMAT, "study": st.dir,
+            "settings": {k: v for k, v in st.cfg.items() if k not in RECORD_SKIPPED},
+            "trials": trials}
+    tmp = path + ".tmp"
+    with open(tmp, "w") as f:
+        json.dump(data, f, indent=1, sort_keys=True)
+        f.write("\n")
+    os.replace(tmp, path)
+    return len(trials)
+
+
+def read_record(path):
+    """The record in path: (settings, [FrozenTrial to add, in order], how many of the recorded
+    trials were running). Checked whole before anything is written."""
+    try:
+        with open(path) as f:
+            data = json.load(f)
+    except (OSError, ValueError) as e:
+        raise CalibrationError("--restore %s: %s" % (path, e))
+    if not isinstance(data, dict) or data.get("format") != RECORD_FORMAT:
+        raise CalibrationError("--restore %s: not a calibration record (%s)" % (
+            path, RECORD_FORMAT))
+    cfg = dict(DEFAULTS)
+    cfg.update(data["settings"])
+    names = {p.name for p in searched(cfg)}
+    states = optuna.trial.TrialState
+    out = []
+    running = 0
+    for i, t in enumerate(data["trials"]):
+        where = "--restore %s: trial %s" % (path, t.get("number"))
+        try:
+            if t["number"] != i:
+                raise CalibrationError("%s: trials must be numbered 0, 1, ... in order" % where)
+            state = states[t["state"]]
+            if set(t["params"]) - names:
+                raise CalibrationError("%s searches %s, which this study does not" % (
+                    where, ", ".join(sorted(set(t["params"]) - names))))
+            common = dict(params=t["params"], distributions={
+                k: optuna.distributions.json_to_distribution(json.dumps(d))
+                for k, d in t["distributions"].items()},
+                intermediate_values={int(k): v for k, v in t["intermediate_values"].items()},
+                user_attrs=t["user_attrs"], system_attrs=t["system_attrs"])
+            if state == states.RUNNING:
+                running += 1
+                # Its worker is gone with the machine: failed and queued again, as
+                # recover_stale does.
+                out.append(optuna.trial.create_trial(state=states.FAIL, **common))
+                out.append(optuna.trial.create_trial(
+                    state=states.WAITING, system_attrs={"fixed_params": t["params"]},
+                    user_attrs={"retry_of": t["number"]}))
+            elif state == states.WAITING:
+                out.append(optuna.trial.create_trial(
+                    state=states.WAITING, user_attrs=t["user_attrs"],
+                    system_attrs=t["system_attrs"]))
+            else:
+                out.append(optuna.trial.create_trial(state=state, value=t["value"], **common))
+        except CalibrationError:
+            raise
+        except (KeyError, TypeError, ValueError, AttributeError) as e:
+            raise CalibrationError("%s: malformed (%s: %s)" % (where, type(e).__name__, e))
+    check_settings(cfg)
+    return cfg, out, running
+
+
+def restore(st, path, args):
+    """Creates in st.dir, which holds no study, the study recorded in path; returns (trials
+    recorded, how many of them were running and are queued again). The storage is written
+    whole or not at all (the default SQLite file is built aside and moved into place)."""
+    require_optuna()
+    if st.exists():
+        raise CalibrationError("--restore: %s holds a study already: restore into a new "
+                               "directory" % st.dir)
+    cfg, trials, running = read_record(path)
+    st.cfg = cfg
+    default_db = os.path.join(st.dir, "study.db")
+    cfg["storage"] = st.storage_url or "sqlite:///%s" % default_db
+    resolve_binary(st, args)
+    os.makedirs(st.dir, exist_ok=True)
+    building = default_db + ".restoring" if st.storage_url is None else None
+    if building:
+        if os.path.exists(building):
+            os.remove(building)
+        st.storage_url = "sqlite:///%s" % building
+    else:
+        st.storage_url = cfg["storage"]
+    optuna.logging.set_verbosity(optuna.logging.WARNING)
+    warnings.filterwarnings("ignore", category=optuna.exceptions.ExperimentalWarning)
+    storage = st.storage()
+    if any(s.study_name == STUDY_NAME for s in optuna.get_all_study_summaries(storage)):
+        raise CalibrationError("--restore: %s holds a study already" % st.storage_url)
+    study = optuna.create_study(study_name=STUDY_NAME, storage=storage, direction="minimize")
+    study.add_trials(trials)
+    if building:
+        storage.engine.dispose()
+        os.replace(building, default_db)
+    st.storage_url = cfg["storage"]
+    st.save()
+    return len(trials) - running, running
 
 
 def read_profile(path):
@@ -1050,6 +1181,11 @@ def main(argv=None, runner=None):
     p.add_argument("--status", action="store_true", help="print the trials, run nothing")
     p.add_argument("--export", metavar="NAME",
                    help="write the best trial as scenarios/profiles/NAME.profile, run nothing")
+    p.add_argument("--record", metavar="FILE",
+                   help="write the study, every trial, to FILE (JSON), run nothing")
+    p.add_argument("--restore", metavar="FILE",
+                   help="create in the new DIR the study recorded in FILE, run nothing; the "
+                   "usual command then resumes it")
     p.add_argument("--slurm", action="store_true", help="submit an array of workers")
     p.add_argument("--slurm-workers", type=int, default=4, help="array tasks (default 4)")
     p.add_argument("--wait", action="store_true",
@@ -1066,6 +1202,11 @@ def main(argv=None, runner=None):
         p.error("--wait goes with --slurm")
     if args.start_top is not None and (args.start_top < 1 or args.start_from is None):
         p.error("--start-top K goes with --start-from, K >= 1")
+    if args.restore and (args.slurm or args.status or args.export or args.record or any(
+            getattr(args, k) is not None for k in ("seeds", "length", "duration", "warmup",
+                                                   "set", "sampler_seed", "start_from"))):
+        p.error("--restore takes the record's settings: give it only --storage, --binary, "
+                "--build-profile or --no-build")
 
     def log(text):
         print(text, file=sys.stderr)
@@ -1073,10 +1214,20 @@ def main(argv=None, runner=None):
 
     try:
         st = Study(args.dir, args.storage)
-        if args.status or args.export:
+        if args.restore:
+            recorded, again = restore(st, args.restore, args)
+            log("calibrate: restored %d recorded trials from %s into %s%s; resume with: %s %s "
+                "--budget N" % (recorded, args.restore, st.dir,
+                                " (%d running when recorded: queued again)" % again
+                                if again else "",
+                                os.path.abspath(__file__), st.dir))
+            return 0
+        if args.status or args.export or args.record:
             st.load()
             if args.export:
                 log("calibrate: wrote %s" % export(st, args.export))
+            elif args.record:
+                log("calibrate: wrote %s (%d trials)" % (args.record, record(st, args.record)))
             else:
                 sys.stdout.write(summary(st))
             return 0

@@ -312,6 +312,87 @@ class Reproducible(unittest.TestCase):
             self.assertEqual(len(calibrate.Study(b).load().optuna_study(create=False).trials), 5)
 
 
+class Record(unittest.TestCase):
+    def test_restored_study_goes_on_as_the_recorded(self):
+        """A study recorded half-way and restored in another directory holds the same trials and
+        goes on to draw what the recorded one draws (past TPE's ten random trials, with pruned
+        trials among them)."""
+        states = calibrate.optuna.trial.TrialState
+
+        def trials(d):
+            study = calibrate.Study(d).load().optuna_study(create=False)
+            return [(t.number, t.state, t.params, t.value, t.intermediate_values,
+                     t.user_attrs) for t in study.trials]
+
+        with tempfile.TemporaryDirectory() as tmp:
+            program = stand_in(tmp)
+            argv = ["--binary", program, "--seeds", "2"]
+            a, b = os.path.join(tmp, "a"), os.path.join(tmp, "b")
+            rc, _, err = quiet(calibrate.main, [a, "--budget", "8"] + argv, runner=stub_runner)
+            self.assertEqual(rc, 0, err)
+            path = os.path.join(tmp, "a.json")
+            rc, _, err = quiet(calibrate.main, [a, "--record", path])
+            self.assertEqual(rc, 0, err)
+            self.assertIn("(8 trials)", err)
+            rc, _, err = quiet(calibrate.main, [b, "--restore", path, "--binary", program])
+            self.assertEqual(rc, 0, err)
+            self.assertIn("restored 8 recorded trials", err)
+            self.assertEqual(trials(b), trials(a))
+            self.assertEqual(calibrate.Study(b).load().cfg["seeds"], 2)
+            for d in (a, b):
+                rc, _, err = quiet(calibrate.main, [d, "--budget", "14"] + argv,
+                                   runner=stub_runner)
+                self.assertEqual(rc, 0, err)
+            self.assertEqual(trials(b), trials(a))
+            self.assertIn(states.PRUNED, [t[1] for t in trials(a)])
+            self.assertEqual(len(trials(a)), 14)
+            # Nothing restored over a study, nor from what is not a record; the settings are
+            # the record's.
+            rc, _, err = quiet(calibrate.main, [b, "--restore", path, "--binary", program])
+            self.assertEqual(rc, 2)
+            self.assertIn("holds a study already", err)
+            c = os.path.join(tmp, "c")
+            with open(os.path.join(tmp, "not.json"), "w") as f:
+                f.write('{"trials": []}')
+            rc, _, err = quiet(calibrate.main, [c, "--restore", os.path.join(tmp, "not.json"),
+                                                "--binary", program])
+            self.assertEqual(rc, 2)
+            self.assertIn("not a calibration record", err)
+            self.assertFalse(os.path.exists(c))
+            with self.assertRaises(SystemExit):
+                quiet(calibrate.main, [c, "--restore", path, "--seeds", "3"])
+
+    def test_running_trial_queued_again(self):
+        """A trial running when the study was recorded is failed and queued again with its
+        values, and runs when the restored study resumes."""
+        with tempfile.TemporaryDirectory() as tmp:
+            program = stand_in(tmp)
+            argv = ["--binary", program, "--seeds", "1"]
+            a, b = os.path.join(tmp, "a"), os.path.join(tmp, "b")
+            rc, _, err = quiet(calibrate.main, [a, "--budget", "3"] + argv, runner=stub_runner)
+            self.assertEqual(rc, 0, err)
+            path = os.path.join(tmp, "a.json")
+            rc, _, err = quiet(calibrate.main, [a, "--record", path])
+            self.assertEqual(rc, 0, err)
+            with open(path) as f:
+                data = json.load(f)
+            last = data["trials"][-1]
+            last.update(state="RUNNING", value=None)
+            with open(path, "w") as f:
+                json.dump(data, f)
+            rc, _, err = quiet(calibrate.main, [b, "--restore", path, "--binary", program])
+            self.assertEqual(rc, 0, err)
+            self.assertIn("(1 running when recorded: queued again)", err)
+            rc, _, err = quiet(calibrate.main, [b, "--budget", "3"] + argv, runner=stub_runner)
+            self.assertEqual(rc, 0, err)
+            study = calibrate.Study(b).load().optuna_study(create=False)
+            self.assertEqual(len(study.trials), 4)
+            self.assertEqual(study.trials[2].state, calibrate.optuna.trial.TrialState.FAIL)
+            self.assertEqual(study.trials[3].user_attrs.get("retry_of"), 2)
+            self.assertEqual(study.trials[3].params, last["params"])
+            self.assertAlmostEqual(study.trials[3].value, last["intermediate_values"]["0"])
+
+
 class StaleTrial(unittest.TestCase):
     def test_gone_worker_trial_queued_again(self):
         """A trial left running by a worker that is gone (killed, time limit) fails and runs
