@@ -10,7 +10,7 @@ scenarios/campaign.py, the study in an SQLite file, so the same command resumes 
                          [--set NAME=VALUE ...] [--jobs J] [--binary B | --no-build]
   scenarios/calibrate.py DIR --dry-run        the runs of the first trial; nothing written
   scenarios/calibrate.py DIR --slurm [--slurm-workers W] [--slurm-arg ARGS] [--dry-run]
-  scenarios/calibrate.py DIR --status         every trial so far and the best one
+  scenarios/calibrate.py DIR --status         every trial so far, the best one, the values near it
   scenarios/calibrate.py DIR --export NAME    the best trial as scenarios/profiles/NAME.profile
   scenarios/calibrate.py DIR --record FILE    the study, every trial, as a JSON record
   scenarios/calibrate.py DIR --restore FILE   a new study from a record, to resume it
@@ -97,6 +97,10 @@ Exporting: --export NAME writes the best complete trial's options, one per line,
 comment saying where it came from, to scenarios/profiles/NAME.profile (a NAME with a '/' or
 ending in .profile is a path); highway-intent --profile=NAME reads it, options given on its
 command line override the profile's.
+
+Near the best: the summary ends with the values each searched parameter takes among the
+complete trials within a factor (--near, default 2) of the best objective, and for a number the
+share of its range they span (a first look at what the fit pins down and what it does not).
 
 Records: --record FILE writes the study's settings and every trial (state, values, objective
 after each seed, attributes) to a JSON file, run nothing; --restore FILE creates, in a new
@@ -791,8 +795,9 @@ def scale_text(cfg):
         + (", " + " ".join("--" + s for s in cfg["set"]) if cfg["set"] else ""))
 
 
-def summary(st):
-    """The trials table and the best trial's cells against the published ones (Markdown)."""
+def summary(st, near=2.0):
+    """The trials table, the best trial's cells against the published ones and the values near
+    the best (near_best, within a factor near) (Markdown)."""
     study = st.optuna_study(create=False)
     states = optuna.trial.TrialState
     names = [p.name for p in searched(st.cfg)]
@@ -831,7 +836,39 @@ def summary(st):
         out.append("| %s | %d | %.1f (%.1f) | %.2f (%.1f) | %.2f (%.1f) | %s |" % (
             key, v["runs"], v["percent"], pub_pct, v["ok"], pub_ok, v["bad"], pub_bad,
             " + ".join("%.3f" % x for x in v["terms"])))
-    return "\n".join(out) + "\n"
+    out += [""] + near_best(st.cfg, study.get_trials(deepcopy=False), near)
+    return "\n".join(out)
+
+
+def near_best(cfg, trials, factor):
+    """Markdown lines: the values each searched parameter takes among the complete trials whose
+    objective is within factor of the best's, beside its searched range; for a number, how much
+    of the range they span. A parameter whose near-best values span most of its range is one the
+    fit does not pin down; one they share, the fit is sensitive to (within the trials run)."""
+    complete = [t for t in trials if t.state == optuna.trial.TrialState.COMPLETE]
+    if not complete:
+        return []
+    best = min(t.value for t in complete)
+    near = [t for t in complete if t.value <= best * factor]
+    out = ["Near the best: the %d complete trial%s of %d within a factor %g of its objective "
+           "(%.4f to %.4f):" % (len(near), "" if len(near) == 1 else "s", len(complete), factor,
+                                best, best * factor), "",
+           "| parameter | among them | span of the range | searched |", "|---|---|---|---|"]
+    for p in searched(cfg):
+        values = [t.params[p.name] for t in near if p.name in t.params]
+        where = "" if len(values) == len(near) else " (%d of %d)" % (len(values), len(near))
+        if not values:
+            out.append("| %s | - | - | %s |" % (p.name, p.describe()))
+        elif p.kind == "choice":
+            out.append("| %s | %s%s | - | %s |" % (p.name, ", ".join(
+                "%s %d" % (c, values.count(c)) for c in p.choices if c in values), where,
+                p.describe()))
+        else:
+            lo, hi = min(values), max(values)
+            text = p.format(lo) if lo == hi else "%s to %s" % (p.format(lo), p.format(hi))
+            out.append("| %s | %s%s | %.0f %% | %s |" % (
+                p.name, text, where, 100.0 * (hi - lo) / (p.high - p.low), p.describe()))
+    return out + [""]
 
 
 def format_value(name, value):
@@ -1054,7 +1091,7 @@ def submit_slurm(st, args, log):
         % (args.slurm_workers, job, path, os.path.abspath(__file__), st.dir))
     if not args.wait:
         return 0
-    return wait_slurm(st, job, args.budget, log)
+    return wait_slurm(st, job, args.budget, log, args.near)
 
 
 def trial_counts(study):
@@ -1064,7 +1101,7 @@ def trial_counts(study):
     return counts
 
 
-def wait_slurm(st, job, budget, log):
+def wait_slurm(st, job, budget, log, near=2.0):
     """Waits until the array job has left the queue, printing the trials' states; 0 if the
     budget was reached."""
     study = st.optuna_study(create=False)
@@ -1082,7 +1119,7 @@ def wait_slurm(st, job, budget, log):
     trials = study.get_trials(deepcopy=False)
     retried = retried_numbers(trials)
     done = sum(1 for t in trials if ended(t, retried))
-    sys.stdout.write(summary(st))
+    sys.stdout.write(summary(st, near))
     return 0 if done >= budget else 1
 
 
@@ -1179,6 +1216,9 @@ def main(argv=None, runner=None):
     p.add_argument("--dry-run", action="store_true",
                    help="print the runs of the first trial (with --slurm: the sbatch script)")
     p.add_argument("--status", action="store_true", help="print the trials, run nothing")
+    p.add_argument("--near", type=float, default=2.0, metavar="FACTOR",
+                   help="the summary's values near the best: the complete trials within this "
+                   "factor of its objective (default 2)")
     p.add_argument("--export", metavar="NAME",
                    help="write the best trial as scenarios/profiles/NAME.profile, run nothing")
     p.add_argument("--record", metavar="FILE",
@@ -1198,6 +1238,8 @@ def main(argv=None, runner=None):
     args = p.parse_args(argv)
     if args.budget < 0 or args.jobs < 1 or args.slurm_workers < 1 or args.slurm_throttle < 0:
         p.error("--budget must be >= 0, --jobs and --slurm-workers >= 1, --slurm-throttle >= 0")
+    if not args.near >= 1:
+        p.error("--near must be >= 1")
     if args.wait and not args.slurm:
         p.error("--wait goes with --slurm")
     if args.start_top is not None and (args.start_top < 1 or args.start_from is None):
@@ -1229,7 +1271,7 @@ def main(argv=None, runner=None):
             elif args.record:
                 log("calibrate: wrote %s (%d trials)" % (args.record, record(st, args.record)))
             else:
-                sys.stdout.write(summary(st))
+                sys.stdout.write(summary(st, args.near))
             return 0
         st.configure(given_settings(args))
         if args.dry_run and not args.slurm:
@@ -1246,7 +1288,7 @@ def main(argv=None, runner=None):
             st.save()
         rc = work(st, args.budget, args.jobs, runner or campaign.run_local, log)
         if rc != 130:
-            sys.stdout.write(summary(st))
+            sys.stdout.write(summary(st, args.near))
         return rc
     except (CalibrationError, campaign.CampaignError, outcomes.OutcomeError) as e:
         print("calibrate: %s" % e, file=sys.stderr)

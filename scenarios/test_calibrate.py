@@ -393,6 +393,41 @@ class Record(unittest.TestCase):
             self.assertAlmostEqual(study.trials[3].value, last["intermediate_values"]["0"])
 
 
+class NearBest(unittest.TestCase):
+    def test_values_near_the_best(self):
+        """The summary's values near the best: only the complete trials within the factor, each
+        parameter's values among them and the share of its range they span."""
+        cfg = dict(calibrate.DEFAULTS)
+        calibrate.optuna.logging.set_verbosity(calibrate.optuna.logging.WARNING)
+        study = calibrate.optuna.create_study()
+        d = calibrate.default_values(cfg)
+        trials = [(dict(d), 10.0),
+                  (dict(d, politeness=0.1, dPred=400.0, intentPolicy="periodic",
+                        intentRate=5.0), 4.0),
+                  (dict(d, politeness=0.3, dPred=600.0), 8.0),
+                  (dict(d, politeness=1.0, dPred=450.0), 8.1)]
+        for values, _ in trials:
+            study.enqueue_trial(values)
+        study.optimize(lambda t: (calibrate.suggest(cfg, t), trials[t.number][1])[1],
+                       n_trials=len(trials))
+        study.enqueue_trial(dict(d, politeness=0.0))
+        failed = study.ask()  # a failed trial is not among them
+        calibrate.suggest(cfg, failed)
+        study.tell(failed, state=calibrate.optuna.trial.TrialState.FAIL)
+        lines = calibrate.near_best(cfg, study.trials, 2.0)
+        self.assertIn("the 2 complete trials of 4 within a factor 2 of its objective (4.0000 to "
+                      "8.0000)", lines[0])
+        rows = {x.split(" | ")[0][2:]: x.split(" | ")[1:3] for x in lines[4:-1]}
+        self.assertEqual(rows["politeness"], ["0.1 to 0.3", "20 %"])
+        self.assertEqual(rows["dPred"], ["400 to 600", "100 %"])
+        self.assertEqual(rows["separation"], ["500", "0 %"])
+        self.assertEqual(rows["intentPolicy"], ["tracking 1, periodic 1", "-"])
+        self.assertEqual(rows["intentRate"], ["5 (1 of 2)", "0 %"])
+        self.assertEqual(len(rows), len(calibrate.searched(cfg)))
+        self.assertIn("the 4 complete trials of 4", calibrate.near_best(cfg, study.trials,
+                                                                        3.0)[0])
+
+
 class StaleTrial(unittest.TestCase):
     def test_gone_worker_trial_queued_again(self):
         """A trial left running by a worker that is gone (killed, time limit) fails and runs
