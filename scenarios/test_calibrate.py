@@ -313,6 +313,20 @@ class Reproducible(unittest.TestCase):
 
 
 class Record(unittest.TestCase):
+    def recorded(self, tmp, budget, seeds):
+        """(program, argv, path): a study of budget trials in tmp/a, recorded in tmp/a.json."""
+        program = stand_in(tmp)
+        argv = ["--binary", program, "--seeds", str(seeds)]
+        a = os.path.join(tmp, "a")
+        rc, _, err = quiet(calibrate.main, [a, "--budget", str(budget)] + argv,
+                           runner=stub_runner)
+        self.assertEqual(rc, 0, err)
+        path = os.path.join(tmp, "a.json")
+        rc, _, err = quiet(calibrate.main, [a, "--record", path])
+        self.assertEqual(rc, 0, err)
+        self.assertIn("(%d trials)" % budget, err)
+        return program, argv, path
+
     def test_restored_study_goes_on_as_the_recorded(self):
         """A study recorded half-way and restored in another directory holds the same trials and
         goes on to draw what the recorded one draws (past TPE's ten random trials, with pruned
@@ -325,15 +339,8 @@ class Record(unittest.TestCase):
                      t.user_attrs) for t in study.trials]
 
         with tempfile.TemporaryDirectory() as tmp:
-            program = stand_in(tmp)
-            argv = ["--binary", program, "--seeds", "2"]
+            program, argv, path = self.recorded(tmp, 8, 2)
             a, b = os.path.join(tmp, "a"), os.path.join(tmp, "b")
-            rc, _, err = quiet(calibrate.main, [a, "--budget", "8"] + argv, runner=stub_runner)
-            self.assertEqual(rc, 0, err)
-            path = os.path.join(tmp, "a.json")
-            rc, _, err = quiet(calibrate.main, [a, "--record", path])
-            self.assertEqual(rc, 0, err)
-            self.assertIn("(8 trials)", err)
             rc, _, err = quiet(calibrate.main, [b, "--restore", path, "--binary", program])
             self.assertEqual(rc, 0, err)
             self.assertIn("restored 8 recorded trials", err)
@@ -366,14 +373,8 @@ class Record(unittest.TestCase):
         """A trial running when the study was recorded is failed and queued again with its
         values, and runs when the restored study resumes."""
         with tempfile.TemporaryDirectory() as tmp:
-            program = stand_in(tmp)
-            argv = ["--binary", program, "--seeds", "1"]
-            a, b = os.path.join(tmp, "a"), os.path.join(tmp, "b")
-            rc, _, err = quiet(calibrate.main, [a, "--budget", "3"] + argv, runner=stub_runner)
-            self.assertEqual(rc, 0, err)
-            path = os.path.join(tmp, "a.json")
-            rc, _, err = quiet(calibrate.main, [a, "--record", path])
-            self.assertEqual(rc, 0, err)
+            program, argv, path = self.recorded(tmp, 3, 1)
+            b = os.path.join(tmp, "b")
             with open(path) as f:
                 data = json.load(f)
             last = data["trials"][-1]
