@@ -14,6 +14,7 @@ scenarios/campaign.py, the study in an SQLite file, so the same command resumes 
   scenarios/calibrate.py DIR --export NAME    the best trial as scenarios/profiles/NAME.profile
   scenarios/calibrate.py DIR --record FILE    the study, every trial, as a JSON record
   scenarios/calibrate.py DIR --restore FILE   a new study from a record, to resume it
+  scenarios/calibrate.py --score DB ...      the objective of outcome databases
 
 What is searched (every option exists in highway-intent; the first trial is the defaults, the
 study's text as the manual reads it; the other trials are TPE's). Per parameter: its options,
@@ -351,7 +352,8 @@ def objective(cells):
     for density, predictor in CELLS:
         c = cells.get((density, predictor))
         if c is None:
-            raise CalibrationError("no complete run of density %g, %s" % (density, predictor))
+            raise CalibrationError("no complete no-obstacle run of density %g, %s" % (
+                density, predictor))
         pub_ok, pub_bad, pub_pct = report.PUBLISHED[(density, PUBLISHED_AS[predictor])]
         vh = c["vehicle_hours"]
         if not vh > 0:
@@ -827,16 +829,37 @@ def summary(st, near=2.0):
         return "\n".join(out) + "\n"
     best = study.best_trial
     out += ["Best: trial %d, objective %.4f (%s)" % (best.number, best.value,
-                                                     best.user_attrs.get("dir")), "",
-            "| cell | runs | % successful (published) | successful /veh/h (published) | "
-            "unsuccessful /veh/h (published) | terms |", "|---|---|---|---|---|---|"]
-    for key, v in best.user_attrs.get("terms", {}).items():
+                                                     best.user_attrs.get("dir")), ""]
+    out += cells_table(best.user_attrs.get("terms", {}))
+    out += [""] + near_best(st.cfg, study.get_trials(deepcopy=False), near)
+    return "\n".join(out)
+
+
+def cells_table(terms):
+    """Markdown lines: the cells of objective()'s terms against the published figures."""
+    out = ["| cell | runs | % successful (published) | successful /veh/h (published) | "
+           "unsuccessful /veh/h (published) | terms |", "|---|---|---|---|---|---|"]
+    for key, v in terms.items():
         density, predictor = key.split(" ")
         pub_ok, pub_bad, pub_pct = report.PUBLISHED[(float(density), PUBLISHED_AS[predictor])]
         out.append("| %s | %d | %.1f (%.1f) | %.2f (%.1f) | %.2f (%.1f) | %s |" % (
             key, v["runs"], v["percent"], pub_pct, v["ok"], pub_ok, v["bad"], pub_bad,
             " + ".join("%.3f" % x for x in v["terms"])))
-    out += [""] + near_best(st.cfg, study.get_trials(deepcopy=False), near)
+    return out
+
+
+def score(dbs):
+    """The objective of outcome databases (e.g. a campaign's merged database, a profile run at
+    the study's scale), their no-obstacle runs pooled per cell: Markdown text."""
+    out = []
+    for db in dbs:
+        if not os.path.isfile(db):
+            raise CalibrationError("--score %s: no such file" % db)
+        try:
+            value, terms = objective(cell_figures(db))
+        except CalibrationError as e:
+            raise CalibrationError("--score %s: %s" % (db, e))
+        out += ["%s: objective %.4f" % (db, value), ""] + cells_table(terms) + [""]
     return "\n".join(out)
 
 
@@ -1186,7 +1209,7 @@ def dry_run(st, args):
 
 def main(argv=None, runner=None):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
-    p.add_argument("dir", help="the calibration directory")
+    p.add_argument("dir", nargs="?", help="the calibration directory")
     p.add_argument("--budget", type=int, default=30, help="trials to end in all (default 30)")
     p.add_argument("--seeds", type=int, help="RngRun 1..K per trial (default %d)" %
                    DEFAULTS["seeds"])
@@ -1219,6 +1242,8 @@ def main(argv=None, runner=None):
     p.add_argument("--near", type=float, default=2.0, metavar="FACTOR",
                    help="the summary's values near the best: the complete trials within this "
                    "factor of its objective (default 2)")
+    p.add_argument("--score", nargs="+", metavar="DB",
+                   help="the objective of outcome databases (no DIR), run nothing")
     p.add_argument("--export", metavar="NAME",
                    help="write the best trial as scenarios/profiles/NAME.profile, run nothing")
     p.add_argument("--record", metavar="FILE",
@@ -1238,6 +1263,8 @@ def main(argv=None, runner=None):
     args = p.parse_args(argv)
     if args.budget < 0 or args.jobs < 1 or args.slurm_workers < 1 or args.slurm_throttle < 0:
         p.error("--budget must be >= 0, --jobs and --slurm-workers >= 1, --slurm-throttle >= 0")
+    if (args.dir is None) == (args.score is None):
+        p.error("give DIR, or --score DB ... without DIR")
     if not args.near >= 1:
         p.error("--near must be >= 1")
     if args.wait and not args.slurm:
@@ -1255,6 +1282,9 @@ def main(argv=None, runner=None):
         sys.stderr.flush()
 
     try:
+        if args.score:
+            sys.stdout.write(score(args.score))
+            return 0
         st = Study(args.dir, args.storage)
         if args.restore:
             recorded, again = restore(st, args.restore, args)

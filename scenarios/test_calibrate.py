@@ -65,6 +65,26 @@ class Objective(unittest.TestCase):
             self.assertEqual((d["runs"], d["successful"], d["unsuccessful"]), (2, 496, 128))
             self.assertAlmostEqual(d["successful_per_veh_h"], 12.4)
             value, terms = calibrate.objective(cells)
+            # --score prints it, with the pooled cells against the published ones.
+            rc, out, err = quiet(calibrate.main, ["--score", db])
+            self.assertEqual(rc, 0, err)
+            self.assertIn("outcomes.db: objective %.4f" % value, out)
+            self.assertIn("| 25 intent-v2x | 2 | 79.5 (79.1) | 12.40 (6.2) | 3.20 (1.6) |", out)
+            # Each database its own: here the published rates in the last cell.
+            other = os.path.join(tmp, "other.db")
+            test_scenarios.make_db(other, runs[:3] + [
+                cell_run("d3", 25, "intent-v2x", 1, 10.0, 62, 16)])
+            rc, out, err = quiet(calibrate.main, ["--score", db, other])
+            self.assertEqual(rc, 0, err)
+            self.assertIn("outcomes.db: objective %.4f" % value, out)
+            self.assertIn("other.db: objective %.4f" % (value - 2 * math.log(2) ** 2), out)
+            self.assertIn("| 25 intent-v2x | 1 | 79.5 (79.1) | 6.20 (6.2) | 1.60 (1.6) |", out)
+            # Without a cell: refused, naming the database and the cell.
+            three = os.path.join(tmp, "three.db")
+            test_scenarios.make_db(three, runs[:2] + runs[3:])
+            rc, out, err = quiet(calibrate.main, ["--score", three])
+            self.assertEqual((rc, out), (2, ""))
+            self.assertIn("three.db: no complete no-obstacle run of density 25, baseline", err)
         pct = {"15 baseline": (41 / 72, 57.3), "15 intent-v2x": (44 / 51, 85.2),
                "25 baseline": (51 / 103, 41.0), "25 intent-v2x": (496 / 624, 79.1)}
         expected = sum((100 * share - pub) ** 2 / 100 for share, pub in pct.values())
