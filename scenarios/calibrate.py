@@ -86,7 +86,8 @@ parameter this study searches. Nothing is queued when DIR already holds trials. 
 PROFILE (a .profile file, or NAME of scenarios/profiles/NAME.profile) queues that profile's
 values instead, one trial: an exported fit whose directory is gone or was made elsewhere; it must
 give every searched parameter, inside its range (its other options, the fit's --set, are not
-used).
+used). The new study's random trials are drawn from --sampler-seed as any study's:
+started from a fit with the same seed, it draws that fit's random trials again (give another).
 
 SLURM: --slurm writes DIR/slurm/calibrate-<time>.sbatch, an array of --slurm-workers tasks
 that each run trials against the same storage until the budget is reached (Optuna's workers
