@@ -383,6 +383,21 @@ def require_optuna():
                                "installs it; it belongs to /usr/bin/python3)")
 
 
+def write_whole(path, text):
+    """Writes text to path through a temporary file moved into place: a reader sees the old
+    file or the new one, never part of it."""
+    tmp = path + ".tmp"
+    with open(tmp, "w") as f:
+        f.write(text)
+    os.replace(tmp, path)
+
+
+def quiet_optuna():
+    """Optuna's own messages down to warnings, its experimental-feature warnings off."""
+    optuna.logging.set_verbosity(optuna.logging.WARNING)
+    warnings.filterwarnings("ignore", category=optuna.exceptions.ExperimentalWarning)
+
+
 class Study:
     def __init__(self, directory, storage=None):
         self.dir = os.path.abspath(directory)
@@ -406,10 +421,7 @@ class Study:
 
     def save(self):
         os.makedirs(self.trials_dir, exist_ok=True)
-        tmp = self.config_path + ".tmp"
-        with open(tmp, "w") as f:
-            json.dump(self.cfg, f, indent=1)
-        os.replace(tmp, self.config_path)
+        write_whole(self.config_path, json.dumps(self.cfg, indent=1))
 
     def configure(self, given):
         """Settles the settings: the directory's, which must agree with those given, or the
@@ -445,8 +457,7 @@ class Study:
 
     def optuna_study(self, create=True):
         require_optuna()
-        optuna.logging.set_verbosity(optuna.logging.WARNING)
-        warnings.filterwarnings("ignore", category=optuna.exceptions.ExperimentalWarning)
+        quiet_optuna()
         if create:
             study = optuna.create_study(study_name=STUDY_NAME, storage=self.storage(),
                                         direction="minimize", load_if_exists=True,
@@ -854,11 +865,9 @@ def score(dbs):
     the study's scale), their no-obstacle runs pooled per cell: Markdown text."""
     out = []
     for db in dbs:
-        if not os.path.isfile(db):
-            raise CalibrationError("--score %s: no such file" % db)
         try:
             value, terms = objective(cell_figures(db))
-        except CalibrationError as e:
+        except CalibrationError as e:  # an OutcomeError names the database already
             raise CalibrationError("--score %s: %s" % (db, e))
         out += ["%s: objective %.4f" % (db, value), ""] + cells_table(terms) + [""]
     return "\n".join(out)
@@ -934,10 +943,7 @@ def export(st, name, now=None):
         lines.append("--%s  # every calibration run's setting (--set), not fitted; study %s" % (
             s, st.dir))
     os.makedirs(os.path.dirname(path), exist_ok=True)
-    tmp = path + ".tmp"
-    with open(tmp, "w") as f:
-        f.write("\n".join(lines) + "\n")
-    os.replace(tmp, path)
+    write_whole(path, "\n".join(lines) + "\n")
     return path
 
 
@@ -961,11 +967,7 @@ def record(st, path):
     data = {"format": RECORD_FORMAT, "study": st.dir,
             "settings": {k: v for k, v in st.cfg.items() if k not in RECORD_SKIPPED},
             "trials": trials}
-    tmp = path + ".tmp"
-    with open(tmp, "w") as f:
-        json.dump(data, f, indent=1, sort_keys=True)
-        f.write("\n")
-    os.replace(tmp, path)
+    write_whole(path, json.dumps(data, indent=1, sort_keys=True) + "\n")
     return len(trials)
 
 
@@ -1033,18 +1035,15 @@ def restore(st, path, args):
     cfg, trials, running = read_record(path)
     st.cfg = cfg
     default_db = os.path.join(st.dir, "study.db")
+    building = None if st.storage_url else default_db + ".restoring"
     cfg["storage"] = st.storage_url or "sqlite:///%s" % default_db
     resolve_binary(st, args)
     os.makedirs(st.dir, exist_ok=True)
-    building = default_db + ".restoring" if st.storage_url is None else None
     if building:
         if os.path.exists(building):
             os.remove(building)
         st.storage_url = "sqlite:///%s" % building
-    else:
-        st.storage_url = cfg["storage"]
-    optuna.logging.set_verbosity(optuna.logging.WARNING)
-    warnings.filterwarnings("ignore", category=optuna.exceptions.ExperimentalWarning)
+    quiet_optuna()
     storage = st.storage()
     if any(s.study_name == STUDY_NAME for s in optuna.get_all_study_summaries(storage)):
         raise CalibrationError("--restore: %s holds a study already" % st.storage_url)
