@@ -9,7 +9,8 @@
 #   scenarios/calibrate.py DIR --budget 40 --seeds 3 --set channel=wave --set radio=abstract \
 #       --set ns3::MscmApplication::PlanAhead=4
 # on 2026-12-24 (manual, Validation, Calibration). On fresh seeds (RngRun 4-8, same scale) its
-# objective is 8.25, against 32.05 for the study's text (trial 0); not yet checked at study scale.
+# objective is 8.25, against 32.05 for the study's text (trial 0); at the study's scale (5 km,
+# 600 s after 120 s, RngRun 1-5) 10.7, against 36.3 for the text.
 
 --ns3::HighwayTraffic::CarPoliteness=0.05  # trial 6, objective 6.1568, study /work/camp/calib1, 2026-12-24 01:07 UTC
 --ns3::HighwayTraffic::TruckPoliteness=0.05  # trial 6, objective 6.1568, study /work/camp/calib1, 2026-12-24 01:07 UTC
